@@ -1,0 +1,128 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "DualTree.h"
+
+#include "ShapeSpaceEncoding.h"
+
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/kruskal_min_spanning_tree.hpp>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+
+namespace imorph
+{
+Eigen::VectorXd SignedDihedralAngles(const MeshTopology& topo, const Points& x)
+{
+  const Points n = TriangleNormals(topo, x);
+  Eigen::VectorXd angle(topo.Arcs.size());
+  for (size_t a = 0; a < topo.Arcs.size(); ++a)
+  {
+    const DualArc& arc = topo.Arcs[a];
+    const auto& e = topo.Edges[arc.Edge];
+    const Vec3 u = x.col(e[1]) - x.col(e[0]);
+    const Vec3 na = n.col(arc.TriangleA);
+    const Vec3 nb = n.col(arc.TriangleB);
+    const double len = u.norm();
+    angle[a] = len > 0.0 ? std::atan2(u.dot(na.cross(nb)) / len, na.dot(nb)) : 0.0;
+  }
+  return angle;
+}
+
+DualTree DualTree::Build(
+  const MeshTopology& topo, const Points& x0, const Points& x1, ArcWeights weights)
+{
+  const int m = static_cast<int>(topo.Cells.size());
+  const size_t na = topo.Arcs.size();
+  std::vector<double> w(na, 1.0);
+  if (weights == ArcWeights::DihedralChange)
+  {
+    const Eigen::VectorXd a0 = SignedDihedralAngles(topo, x0);
+    const Eigen::VectorXd a1 = SignedDihedralAngles(topo, x1);
+    for (size_t a = 0; a < na; ++a)
+    {
+      // Wrap the change into (-pi, pi]: a change of 350 degrees is -10.
+      w[a] = std::abs(std::remainder(a1[a] - a0[a], 2.0 * M_PI));
+    }
+  }
+
+  using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS,
+    boost::no_property, boost::property<boost::edge_weight_t, double, boost::property<boost::edge_index_t, int>>>;
+  using Edge = boost::graph_traits<Graph>::edge_descriptor;
+  Graph graph(m);
+  for (size_t a = 0; a < na; ++a)
+  {
+    boost::add_edge(topo.Arcs[a].TriangleA, topo.Arcs[a].TriangleB,
+      Graph::edge_property_type(w[a], static_cast<int>(a)), graph);
+  }
+  std::vector<Edge> forest;
+  forest.reserve(m);
+  boost::kruskal_minimum_spanning_tree(graph, std::back_inserter(forest));
+
+  // Tree adjacency in CSR form, children in arc order so the traversal is
+  // deterministic.
+  std::vector<int> degree(m + 1, 0);
+  for (const Edge& e : forest)
+  {
+    ++degree[boost::source(e, graph) + 1];
+    ++degree[boost::target(e, graph) + 1];
+  }
+  for (int g = 0; g < m; ++g)
+  {
+    degree[g + 1] += degree[g];
+  }
+  std::vector<int> adjacency(degree[m]);
+  std::vector<int> fill(degree.begin(), degree.end() - 1);
+  std::vector<std::pair<int, int>> treeArcs;
+  for (const Edge& e : forest)
+  {
+    treeArcs.emplace_back(static_cast<int>(boost::source(e, graph)), static_cast<int>(boost::target(e, graph)));
+  }
+  std::sort(treeArcs.begin(), treeArcs.end());
+  for (const auto& [s, t] : treeArcs)
+  {
+    adjacency[fill[s]++] = t;
+    adjacency[fill[t]++] = s;
+  }
+  for (int g = 0; g < m; ++g)
+  {
+    std::sort(adjacency.begin() + degree[g], adjacency.begin() + degree[g + 1]);
+  }
+
+  DualTree tree;
+  tree.TreeArcs = static_cast<int>(forest.size());
+  tree.Component.assign(m, -1);
+  tree.Parent.assign(m, -1);
+  tree.Order.reserve(m);
+  std::vector<int> stack;
+  for (int root = 0; root < m; ++root)
+  {
+    if (tree.Component[root] >= 0)
+    {
+      continue;
+    }
+    const int k = static_cast<int>(tree.Roots.size());
+    tree.Roots.push_back(root);
+    tree.Component[root] = k;
+    stack.assign(1, root);
+    while (!stack.empty())
+    {
+      const int g = stack.back();
+      stack.pop_back();
+      tree.Order.push_back(g);
+      // Push in reverse so the lowest-numbered child is visited first.
+      for (int q = degree[g + 1] - 1; q >= degree[g]; --q)
+      {
+        const int h = adjacency[q];
+        if (tree.Component[h] < 0)
+        {
+          tree.Component[h] = k;
+          tree.Parent[h] = g;
+          stack.push_back(h);
+        }
+      }
+    }
+  }
+  return tree;
+}
+}

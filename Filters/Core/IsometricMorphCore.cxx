@@ -1,0 +1,122 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "IsometricMorphCore.h"
+
+#include <cmath>
+
+namespace imorph
+{
+namespace
+{
+void CheckFinite(const Points& x, const char* which)
+{
+  for (Eigen::Index i = 0; i < x.cols(); ++i)
+  {
+    if (!x.col(i).allFinite())
+    {
+      throw InputError(std::string(which) + " point " + std::to_string(i) +
+        " has a non-finite coordinate");
+    }
+  }
+}
+
+void Report(const ProgressCallback& progress, double value)
+{
+  if (progress && !progress(value))
+  {
+    throw Aborted();
+  }
+}
+}
+
+void IsometricMorphCore::Setup(const Points& source, const Points& target, const Triangles& cells,
+  const MorphOptions& options, const ProgressCallback& progress)
+{
+  this->Ready = false;
+  if (source.cols() != target.cols())
+  {
+    throw InputError("the source pose has " + std::to_string(source.cols()) +
+      " points but the target pose has " + std::to_string(target.cols()) +
+      "; both poses must be the same mesh");
+  }
+  CheckFinite(source, "source pose");
+  CheckFinite(target, "target pose");
+  this->Opts = options;
+  this->Topo = MeshTopology::Build(static_cast<int>(source.cols()), cells);
+  Report(progress, 0.1);
+
+  this->X0 = source;
+  this->Motion = options.Align ? AlignRigidly(target, source) : RigidMotion();
+  this->X1 = this->Motion.Apply(target);
+  Report(progress, 0.2);
+
+  this->Tree_ = DualTree::Build(this->Topo, this->X0, this->X1, options.Weights);
+  Report(progress, 0.4);
+  this->Seg = ShapeSpaceSegment(this->Topo, this->Tree_, this->X0, this->X1);
+  this->ThirdPoints = ThirdPointIndices(this->Topo, this->Tree_);
+  Report(progress, 0.5);
+
+  this->Stitching.reset();
+  this->Anchored = ChooseAnchors(this->Topo, this->Tree_);
+  if (options.MorphMethod == Method::ShapeSpace &&
+    options.MorphReconstruction == Reconstruction::LeastSquares)
+  {
+    this->Stitching = std::make_unique<LeastSquaresStitching>(this->Topo, this->Anchored);
+  }
+  this->Paper = PaperReconstruction(options.CandidateBudget);
+  Report(progress, 1.0);
+  this->Ready = true;
+}
+
+MorphFrame IsometricMorphCore::Evaluate(double t, const ProgressCallback& progress)
+{
+  MorphFrame frame;
+  if (!this->Ready)
+  {
+    return frame;
+  }
+  const int n = this->Topo.NumberOfPoints;
+  // Points outside every triangle, and every point of the Linear baseline,
+  // follow the linear blend of the aligned poses.
+  frame.Positions = (1.0 - t) * this->X0 + t * this->X1;
+  frame.PointSpread.setZero(n);
+  const ShapeSpacePoint s = this->Seg.Interpolate(t);
+  Report(progress, 0.3);
+
+  if (this->Opts.MorphMethod == Method::ShapeSpace)
+  {
+    if (this->Opts.MorphReconstruction == Reconstruction::LeastSquares)
+    {
+      PlaceTriangleSoup(this->Topo, this->Tree_, this->ThirdPoints, s, this->Soup);
+      Report(progress, 0.6);
+      // Anchors sit on their interpolated (linear) positions, already in frame.Positions.
+      this->Stitching->Stitch(this->Topo, this->Soup, frame.Positions);
+      frame.PointSpread = LeastSquaresStitching::CopySpread(this->Topo, this->Soup, frame.Positions);
+      frame.ClampedPlacements = this->Soup.ClampedTriangles;
+    }
+    else
+    {
+      frame.Candidates = this->Paper.Reconstruct(
+        this->Topo, this->Tree_, this->ThirdPoints, s, frame.Positions, frame.PointSpread);
+      frame.ClampedPlacements = frame.Candidates.ClampedPlacements;
+    }
+  }
+  Report(progress, 0.9);
+
+  const Eigen::VectorXd l = EdgeLengths(this->Topo, frame.Positions);
+  const int m = static_cast<int>(this->Topo.Cells.size());
+  frame.CellLengthDeviation.setZero(m);
+  for (int g = 0; g < m; ++g)
+  {
+    double worst = 0.0;
+    for (int e : this->Topo.TriangleEdges[g])
+    {
+      const double target = s.Lengths[e];
+      const double dev = std::abs(l[e] - target);
+      worst = std::max(worst, target > 0.0 ? dev / target : dev);
+    }
+    frame.CellLengthDeviation[g] = worst;
+  }
+  Report(progress, 1.0);
+  return frame;
+}
+}

@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The whole morph without VTK: validate, align, encode both poses, build the
+// dual tree and the factorisation once (Setup), then produce any frame S(t)
+// from the interpolated shape-space point (Evaluate). The VTK filter is a
+// thin adapter around this class.
+#ifndef imorph_IsometricMorphCore_h
+#define imorph_IsometricMorphCore_h
+
+#include "LeastSquaresReconstruction.h"
+#include "PaperReconstruction.h"
+#include "RigidAlignment.h"
+
+#include <functional>
+#include <memory>
+
+namespace imorph
+{
+enum class Method
+{
+  ShapeSpace, ///< the paper's shape space with a chosen reconstruction
+  Linear      ///< linear blend of the aligned point coordinates (baseline)
+};
+
+enum class Reconstruction
+{
+  LeastSquares, ///< tree placement of every triangle, then least-squares stitching
+  Paper         ///< the paper's candidate rule and averaging
+};
+
+struct MorphOptions
+{
+  bool Align = true;
+  Method MorphMethod = Method::ShapeSpace;
+  Reconstruction MorphReconstruction = Reconstruction::LeastSquares;
+  DualTree::ArcWeights Weights = DualTree::ArcWeights::DihedralChange;
+  /// Weighted representatives a point keeps in `Paper` (memory bound).
+  int CandidateBudget = 64;
+};
+
+struct MorphFrame
+{
+  Points Positions;
+  /// Per point: RMS distance of its candidates (Paper) or triangle copies
+  /// (LeastSquares) to its final position; 0 for Linear.
+  Eigen::VectorXd PointSpread;
+  /// Per triangle: the largest |l - lbar| / lbar over its three edges, lbar
+  /// the interpolated length.
+  Eigen::VectorXd CellLengthDeviation;
+  int ClampedPlacements = 0;
+  CandidateStatistics Candidates; ///< Paper only
+};
+
+/// Progress in [0, 1]; return false to abort (Setup and Evaluate then throw Aborted).
+using ProgressCallback = std::function<bool(double)>;
+
+class IsometricMorphCore
+{
+public:
+  /// Throws InputError naming the problem; the object is then empty.
+  void Setup(const Points& source, const Points& target, const Triangles& cells,
+    const MorphOptions& options, const ProgressCallback& progress = {});
+
+  MorphFrame Evaluate(double t, const ProgressCallback& progress = {});
+
+  bool IsReady() const { return this->Ready; }
+  const MeshTopology& Topology() const { return this->Topo; }
+  const DualTree& Tree() const { return this->Tree_; }
+  const Points& Source() const { return this->X0; }
+  const Points& AlignedTarget() const { return this->X1; }
+  const RigidMotion& Alignment() const { return this->Motion; }
+  const ShapeSpaceSegment& Segment() const { return this->Seg; }
+  const MorphOptions& Options() const { return this->Opts; }
+
+private:
+  bool Ready = false;
+  MorphOptions Opts;
+  MeshTopology Topo;
+  DualTree Tree_;
+  Points X0, X1;
+  RigidMotion Motion;
+  ShapeSpaceSegment Seg;
+  std::vector<int> ThirdPoints;
+  std::unique_ptr<LeastSquaresStitching> Stitching;
+  std::vector<bool> Anchored;
+  PaperReconstruction Paper;
+  TriangleSoup Soup;
+};
+}
+
+#endif

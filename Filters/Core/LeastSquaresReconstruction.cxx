@@ -1,0 +1,165 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "LeastSquaresReconstruction.h"
+
+#include <numeric>
+
+namespace imorph
+{
+namespace
+{
+int FindRoot(std::vector<int>& parent, int v)
+{
+  while (parent[v] != v)
+  {
+    parent[v] = parent[parent[v]];
+    v = parent[v];
+  }
+  return v;
+}
+}
+
+std::vector<bool> ChooseAnchors(const MeshTopology& topo, const DualTree& tree)
+{
+  const int n = topo.NumberOfPoints;
+  std::vector<int> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  for (const auto& e : topo.Edges)
+  {
+    parent[FindRoot(parent, e[0])] = FindRoot(parent, e[1]);
+  }
+  std::vector<bool> pieceAnchored(n, false);
+  std::vector<bool> anchored(n, false);
+  // Roots in component order: the lowest-numbered component of a piece wins.
+  for (int k = 0; k < tree.NumberOfComponents(); ++k)
+  {
+    const int v = topo.Cells[tree.RootTriangle(k)][0];
+    const int piece = FindRoot(parent, v);
+    if (!pieceAnchored[piece])
+    {
+      pieceAnchored[piece] = true;
+      anchored[v] = true;
+    }
+  }
+  for (int v = 0; v < n; ++v)
+  {
+    if (!pieceAnchored[FindRoot(parent, v)])
+    {
+      anchored[v] = true; // a point in no triangle
+    }
+  }
+  return anchored;
+}
+
+LeastSquaresStitching::LeastSquaresStitching(const MeshTopology& topo, const std::vector<bool>& anchored)
+{
+  const int n = topo.NumberOfPoints;
+  this->FreeIndex.assign(n, -1);
+  std::vector<int> anchorIndex(n, -1);
+  for (int v = 0; v < n; ++v)
+  {
+    if (anchored[v])
+    {
+      anchorIndex[v] = static_cast<int>(this->AnchoredPoints.size());
+      this->AnchoredPoints.push_back(v);
+    }
+    else
+    {
+      this->FreeIndex[v] = static_cast<int>(this->FreePoints.size());
+      this->FreePoints.push_back(v);
+    }
+  }
+  // Every triangle contributes each of its edges once, so an edge shared by
+  // two triangles weighs twice: the Laplacian of the edge multigraph.
+  std::vector<Eigen::Triplet<double>> ff, fa;
+  ff.reserve(12 * topo.Cells.size());
+  for (const Triangle& c : topo.Cells)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const int i = c[k], j = c[(k + 1) % 3];
+      for (const auto& [p, q] : { std::pair<int, int>(i, j), std::pair<int, int>(j, i) })
+      {
+        if (this->FreeIndex[p] < 0)
+        {
+          continue;
+        }
+        ff.emplace_back(this->FreeIndex[p], this->FreeIndex[p], 1.0);
+        if (this->FreeIndex[q] >= 0)
+        {
+          ff.emplace_back(this->FreeIndex[p], this->FreeIndex[q], -1.0);
+        }
+        else
+        {
+          fa.emplace_back(this->FreeIndex[p], anchorIndex[q], -1.0);
+        }
+      }
+    }
+  }
+  const auto nf = static_cast<Eigen::Index>(this->FreePoints.size());
+  Eigen::SparseMatrix<double> l(nf, nf);
+  l.setFromTriplets(ff.begin(), ff.end());
+  this->FreeAnchored.resize(nf, static_cast<Eigen::Index>(this->AnchoredPoints.size()));
+  this->FreeAnchored.setFromTriplets(fa.begin(), fa.end());
+  if (nf > 0)
+  {
+    this->Solver.compute(l);
+  }
+}
+
+void LeastSquaresStitching::Stitch(const MeshTopology& topo, const TriangleSoup& soup, Points& x) const
+{
+  const auto nf = static_cast<Eigen::Index>(this->FreePoints.size());
+  if (nf == 0)
+  {
+    return;
+  }
+  // Right-hand side: the divergence of the soup's edge vectors.
+  Eigen::MatrixX3d rhs = Eigen::MatrixX3d::Zero(nf, 3);
+  const int m = static_cast<int>(topo.Cells.size());
+  for (int g = 0; g < m; ++g)
+  {
+    const Triangle& c = topo.Cells[g];
+    for (int k = 0; k < 3; ++k)
+    {
+      const int kn = (k + 1) % 3;
+      const Vec3 e = soup.Copies.col(3 * g + kn) - soup.Copies.col(3 * g + k);
+      if (this->FreeIndex[c[kn]] >= 0)
+      {
+        rhs.row(this->FreeIndex[c[kn]]) += e.transpose();
+      }
+      if (this->FreeIndex[c[k]] >= 0)
+      {
+        rhs.row(this->FreeIndex[c[k]]) -= e.transpose();
+      }
+    }
+  }
+  Eigen::MatrixX3d xa(this->AnchoredPoints.size(), 3);
+  for (size_t a = 0; a < this->AnchoredPoints.size(); ++a)
+  {
+    xa.row(a) = x.col(this->AnchoredPoints[a]).transpose();
+  }
+  rhs -= this->FreeAnchored * xa;
+  const Eigen::MatrixX3d xf = this->Solver.solve(rhs);
+  for (Eigen::Index f = 0; f < nf; ++f)
+  {
+    x.col(this->FreePoints[f]) = xf.row(f).transpose();
+  }
+}
+
+Eigen::VectorXd LeastSquaresStitching::CopySpread(
+  const MeshTopology& topo, const TriangleSoup& soup, const Points& x)
+{
+  Eigen::VectorXd sum = Eigen::VectorXd::Zero(topo.NumberOfPoints);
+  Eigen::VectorXd count = Eigen::VectorXd::Zero(topo.NumberOfPoints);
+  for (size_t g = 0; g < topo.Cells.size(); ++g)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const int v = topo.Cells[g][k];
+      sum[v] += (soup.Copies.col(3 * g + k) - x.col(v)).squaredNorm();
+      count[v] += 1.0;
+    }
+  }
+  return (sum.array() / count.array().max(1.0)).sqrt().matrix();
+}
+}

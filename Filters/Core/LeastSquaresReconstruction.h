@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The product's default reconstruction: place the triangle soup along the
+// dual tree, then stitch it into one mesh by least squares, minimising over
+// every triangle g and each of its edges (i, j) |(x_j - x_i) - e_ij^g|^2
+// with one anchored point per connected piece. The normal matrix (a graph
+// Laplacian) depends only on the connectivity, so it is factorised once per
+// input and every frame costs one back-substitution.
+#ifndef imorph_LeastSquaresReconstruction_h
+#define imorph_LeastSquaresReconstruction_h
+
+#include "TreePlacement.h"
+
+#include <Eigen/SparseCholesky>
+
+#include <memory>
+
+namespace imorph
+{
+class LeastSquaresStitching
+{
+public:
+  /// anchors[v] >= 0 marks point v as anchored (its position is given per
+  /// frame); every connected piece of the vertex graph must hold one.
+  LeastSquaresStitching(const MeshTopology& topo, const std::vector<bool>& anchored);
+
+  /// Stitches the soup. `x` holds the anchored positions on entry and all
+  /// positions on exit.
+  void Stitch(const MeshTopology& topo, const TriangleSoup& soup, Points& x) const;
+
+  /// Per point, the RMS distance of its triangle copies to its stitched position.
+  static Eigen::VectorXd CopySpread(const MeshTopology& topo, const TriangleSoup& soup, const Points& x);
+
+private:
+  std::vector<int> FreeIndex; // -1 for anchored points
+  std::vector<int> FreePoints;
+  Eigen::SparseMatrix<double> FreeAnchored; // L restricted to free rows, anchored columns
+  std::vector<int> AnchoredPoints;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> Solver;
+};
+
+/// The points, per connected piece of the vertex graph, to anchor: the root
+/// point of the lowest-numbered dual component in each piece, or the point
+/// itself when it is in no triangle.
+std::vector<bool> ChooseAnchors(const MeshTopology& topo, const DualTree& tree);
+}
+
+#endif

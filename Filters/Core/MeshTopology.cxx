@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "MeshTopology.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <numeric>
+
+namespace imorph
+{
+MeshTopology MeshTopology::Build(int numberOfPoints, const Triangles& cells)
+{
+  MeshTopology topo;
+  topo.NumberOfPoints = numberOfPoints;
+  topo.Cells = cells;
+  const int m = static_cast<int>(cells.size());
+  for (int g = 0; g < m; ++g)
+  {
+    const Triangle& c = cells[g];
+    for (int k = 0; k < 3; ++k)
+    {
+      if (c[k] < 0 || c[k] >= numberOfPoints)
+      {
+        throw InputError("triangle " + std::to_string(g) + " refers to point " +
+          std::to_string(c[k]) + ", outside 0.." + std::to_string(numberOfPoints - 1));
+      }
+    }
+    if (c[0] == c[1] || c[1] == c[2] || c[0] == c[2])
+    {
+      throw InputError("triangle " + std::to_string(g) + " repeats a point (" +
+        std::to_string(c[0]) + ", " + std::to_string(c[1]) + ", " + std::to_string(c[2]) + ")");
+    }
+  }
+
+  // Sort the 3m half-edges by their undirected key: equal keys are one edge.
+  std::vector<std::uint64_t> keys(3 * static_cast<size_t>(m));
+  for (int g = 0; g < m; ++g)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const auto a = static_cast<std::uint64_t>(std::min(cells[g][k], cells[g][(k + 1) % 3]));
+      const auto b = static_cast<std::uint64_t>(std::max(cells[g][k], cells[g][(k + 1) % 3]));
+      keys[3 * g + k] = (a << 32) | b;
+    }
+  }
+  std::vector<int> order(keys.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return keys[x] < keys[y]; });
+
+  topo.TriangleEdges.assign(m, { -1, -1, -1 });
+  size_t i = 0;
+  while (i < order.size())
+  {
+    size_t j = i;
+    while (j < order.size() && keys[order[j]] == keys[order[i]])
+    {
+      ++j;
+    }
+    const int e = static_cast<int>(topo.Edges.size());
+    const std::uint64_t key = keys[order[i]];
+    topo.Edges.push_back({ static_cast<int>(key >> 32), static_cast<int>(key & 0xffffffffu) });
+    topo.EdgeValence.push_back(static_cast<int>(j - i));
+    for (size_t q = i; q < j; ++q)
+    {
+      topo.TriangleEdges[order[q] / 3][order[q] % 3] = e;
+    }
+    if (j - i == 2)
+    {
+      topo.Arcs.push_back({ order[i] / 3, order[i + 1] / 3, e });
+    }
+    i = j;
+  }
+  return topo;
+}
+}

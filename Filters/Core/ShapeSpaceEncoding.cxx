@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "ShapeSpaceEncoding.h"
+
+#include "Slerp.h"
+
+#include <Eigen/Geometry>
+
+namespace imorph
+{
+Points TriangleNormals(const MeshTopology& topo, const Points& x)
+{
+  const int m = static_cast<int>(topo.Cells.size());
+  Points n(3, m);
+  for (int g = 0; g < m; ++g)
+  {
+    const Triangle& c = topo.Cells[g];
+    const Vec3 cr = (x.col(c[1]) - x.col(c[0])).cross(x.col(c[2]) - x.col(c[0]));
+    n.col(g) = UnitOr(cr, Vec3::Zero());
+  }
+  return n;
+}
+
+Eigen::VectorXd EdgeLengths(const MeshTopology& topo, const Points& x)
+{
+  Eigen::VectorXd l(topo.Edges.size());
+  for (size_t e = 0; e < topo.Edges.size(); ++e)
+  {
+    l[e] = (x.col(topo.Edges[e][1]) - x.col(topo.Edges[e][0])).norm();
+  }
+  return l;
+}
+
+ShapeSpacePoint Encode(
+  const MeshTopology& topo, const DualTree& tree, const Points& x, const Points& fallbackNormals)
+{
+  ShapeSpacePoint s;
+  s.Lengths = EdgeLengths(topo, x);
+  s.Normals = TriangleNormals(topo, x);
+  for (Eigen::Index g = 0; g < s.Normals.cols(); ++g)
+  {
+    if (s.Normals.col(g).squaredNorm() == 0.0)
+    {
+      const Vec3 f = fallbackNormals.col(g);
+      s.Normals.col(g) = f.squaredNorm() > 0.0 ? f : Vec3::UnitZ();
+    }
+  }
+  const int nc = tree.NumberOfComponents();
+  s.RootPositions.resize(3, nc);
+  s.RootDirections.resize(3, nc);
+  for (int k = 0; k < nc; ++k)
+  {
+    const Triangle& r = topo.Cells[tree.RootTriangle(k)];
+    s.RootPositions.col(k) = x.col(r[0]);
+    const Vec3 d = x.col(r[1]) - x.col(r[0]);
+    // A zero-length root edge has no direction: any unit vector in the
+    // triangle's plane keeps the encoding valid.
+    s.RootDirections.col(k) = UnitOr(d, AnyPerpendicular(s.Normals.col(tree.RootTriangle(k))));
+  }
+  return s;
+}
+
+ShapeSpaceSegment::ShapeSpaceSegment(
+  const MeshTopology& topo, const DualTree& tree, const Points& x0, const Points& x1)
+{
+  const Points n0 = TriangleNormals(topo, x0);
+  const Points n1 = TriangleNormals(topo, x1);
+  this->S0 = Encode(topo, tree, x0, n1);
+  this->S1 = Encode(topo, tree, x1, n0);
+  const int m = static_cast<int>(topo.Cells.size());
+  this->NormalAxes.resize(3, m);
+  for (int g = 0; g < m; ++g)
+  {
+    const Triangle& c = topo.Cells[g];
+    this->NormalAxes.col(g) = x0.col(c[1]) - x0.col(c[0]);
+  }
+  this->RootAxes.resize(3, tree.NumberOfComponents());
+  for (int k = 0; k < tree.NumberOfComponents(); ++k)
+  {
+    this->RootAxes.col(k) = this->S0.Normals.col(tree.RootTriangle(k));
+  }
+}
+
+ShapeSpacePoint ShapeSpaceSegment::Interpolate(double t) const
+{
+  ShapeSpacePoint s;
+  s.Lengths = (1.0 - t) * this->S0.Lengths + t * this->S1.Lengths;
+  s.RootPositions = (1.0 - t) * this->S0.RootPositions + t * this->S1.RootPositions;
+  s.RootDirections.resize(3, this->S0.RootDirections.cols());
+  for (Eigen::Index k = 0; k < s.RootDirections.cols(); ++k)
+  {
+    s.RootDirections.col(k) = Slerp(
+      this->S0.RootDirections.col(k), this->S1.RootDirections.col(k), t, this->RootAxes.col(k));
+  }
+  s.Normals.resize(3, this->S0.Normals.cols());
+  for (Eigen::Index g = 0; g < s.Normals.cols(); ++g)
+  {
+    s.Normals.col(g) =
+      Slerp(this->S0.Normals.col(g), this->S1.Normals.col(g), t, this->NormalAxes.col(g));
+  }
+  return s;
+}
+}

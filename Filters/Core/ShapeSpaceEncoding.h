@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Step 2 and 3 of the pipeline: a pose as a point of the paper's shape space
+// (root vertex position, root edge direction, every edge length, every
+// triangle's unit normal) and the interpolation between two such points
+// (positions and lengths linearly, directions by SLERP).
+#ifndef imorph_ShapeSpaceEncoding_h
+#define imorph_ShapeSpaceEncoding_h
+
+#include "DualTree.h"
+#include "MeshTopology.h"
+
+namespace imorph
+{
+struct ShapeSpacePoint
+{
+  /// Per dual-tree component: its root vertex position and root edge direction.
+  Points RootPositions;
+  Points RootDirections;
+  /// Per edge of the topology.
+  Eigen::VectorXd Lengths;
+  /// Per triangle, unit, right-hand rule over the triangle's own point order.
+  Points Normals;
+};
+
+/// Unit normals of every triangle of a pose; a zero-area triangle gets a zero column.
+Points TriangleNormals(const MeshTopology& topo, const Points& x);
+
+/// Edge lengths of a pose.
+Eigen::VectorXd EdgeLengths(const MeshTopology& topo, const Points& x);
+
+/// Encodes a pose. Zero-area triangles take their normal from `fallbackNormals`
+/// (the other pose's), or +z when that is zero too, so the point is always valid.
+ShapeSpacePoint Encode(const MeshTopology& topo, const DualTree& tree, const Points& x,
+  const Points& fallbackNormals);
+
+/// The two endpoints of a morph in shape space, and interpolation between them.
+class ShapeSpaceSegment
+{
+public:
+  ShapeSpaceSegment() = default;
+  ShapeSpaceSegment(const MeshTopology& topo, const DualTree& tree, const Points& x0,
+    const Points& x1);
+
+  /// s(t): lengths and root positions linear, directions by SLERP (robust at 0 and pi).
+  ShapeSpacePoint Interpolate(double t) const;
+
+  const ShapeSpacePoint& Start() const { return this->S0; }
+  const ShapeSpacePoint& End() const { return this->S1; }
+
+private:
+  ShapeSpacePoint S0;
+  ShapeSpacePoint S1;
+  // Axes used when a direction turns by exactly pi: an edge of the triangle
+  // for a normal, the root triangle's normal for the root edge direction.
+  Points NormalAxes;
+  Points RootAxes;
+};
+}
+
+#endif

@@ -1,0 +1,29 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Spherical linear interpolation of unit vectors, the shape space's rule for
+// the root edge direction, triangle normals and bone directions. Unit vectors
+// avoid the poles of the paper's spherical coordinates.
+#ifndef imorph_Slerp_h
+#define imorph_Slerp_h
+
+#include "MeshTypes.h"
+
+namespace imorph
+{
+/// slerp(a, b, t) for unit a, b. Near angle 0 it lerps and normalises; at
+/// (or within round-off of) angle pi, where the great circle is undefined,
+/// it turns a about axisHint (any vector not parallel to a), so the result
+/// never contains NaN and is continuous in t.
+Vec3 Slerp(const Vec3& a, const Vec3& b, double t, const Vec3& axisHint);
+
+/// The unit vector of v, or fallback when v is (nearly) zero.
+inline Vec3 UnitOr(const Vec3& v, const Vec3& fallback)
+{
+  const double n = v.norm();
+  return n > 1e-300 ? Vec3(v / n) : fallback;
+}
+
+/// A unit vector perpendicular to a (a need not be unit).
+Vec3 AnyPerpendicular(const Vec3& a);
+}
+
+#endif
