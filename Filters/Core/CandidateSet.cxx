@@ -46,8 +46,34 @@ void MergeInto(Iter first, Iter last, int groups, std::vector<WeightedCandidate>
 }
 }
 
-void CandidateSet::Compress(int groups)
+void CandidateSet::Compress(int groups, double tolerance)
 {
+  // Coincident candidates first: merging them changes nothing downstream.
+  std::sort(this->Older.begin(), this->Older.end(),
+    [](const WeightedCandidate& a, const WeightedCandidate& b) {
+      return std::lexicographical_compare(a.Position.data(), a.Position.data() + 3,
+        b.Position.data(), b.Position.data() + 3);
+    });
+  size_t kept = 0;
+  for (size_t i = 0; i < this->Older.size(); ++i)
+  {
+    WeightedCandidate& last = this->Older[kept > 0 ? kept - 1 : 0];
+    if (kept > 0 && (this->Older[i].Position - last.Position).cwiseAbs().maxCoeff() <= tolerance)
+    {
+      const double w = last.Weight + this->Older[i].Weight;
+      last.Position = (last.Weight * last.Position + this->Older[i].Weight * this->Older[i].Position) / w;
+      last.Weight = w;
+    }
+    else
+    {
+      this->Older[kept++] = this->Older[i];
+    }
+  }
+  this->Older.resize(kept);
+  if (static_cast<int>(kept) <= groups)
+  {
+    return;
+  }
   std::vector<WeightedCandidate> merged;
   merged.reserve(groups);
   MergeInto(this->Older.begin(), this->Older.end(), std::max(1, groups), merged);

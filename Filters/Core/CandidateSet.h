@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The multiset of candidate positions the paper's rule gives one point. Its
-// literal size compounds along the dual-tree traversal (10^18 on the
-// elephant), so it is kept as weighted representatives: exact while there
-// are at most `budget`; beyond that, nearby representatives are merged into
-// their weighted mean. A merge keeps the point's mean exact for what it
+// literal size compounds along the dual-tree traversal (10^17 on the
+// elephant), so it is kept as weighted representatives: exact while the
+// reconstruction's memory budget allows; beyond that, nearby representatives
+// are merged into their weighted mean. A merge keeps the point's mean exact for what it
 // represents and changes later placements made from it only to second order
 // in the merged spread. The newest candidate, which the rule reads, is
 // always kept exactly.
@@ -35,7 +35,12 @@ public:
   }
 
   /// Adds `weight` literal candidates at `position`, which becomes the newest.
-  void Add(const Vec3& position, double weight, int budget)
+  /// Adds `weight` literal candidates at `position`, which becomes the newest.
+  /// When the older representatives reach `compressAt`, those that coincide
+  /// to within `tolerance` are merged first (exact to round-off: many literal
+  /// candidates are duplicates); only if that is not enough are nearby ones
+  /// merged, down to compressAt / 2 groups.
+  void Add(const Vec3& position, double weight, size_t compressAt, double tolerance)
   {
     if (this->HasNewest)
     {
@@ -43,12 +48,20 @@ public:
     }
     this->Newest = { position, weight };
     this->HasNewest = true;
-    this->Count += weight;
-    this->Sum += weight * position;
-    this->SumSquares += weight * position.squaredNorm();
-    if (static_cast<int>(this->Older.size()) >= budget)
+    if (this->Count == 0.0)
     {
-      this->Compress(budget / 2);
+      this->Origin = position;
+    }
+    // Moments about the first candidate: the candidates of a point lie close
+    // together, and sums of raw coordinates would lose their differences to
+    // cancellation (the mean and spread over 10^8 candidates).
+    const Vec3 offset = position - this->Origin;
+    this->Count += weight;
+    this->Sum += weight * offset;
+    this->SumSquares += weight * offset.squaredNorm();
+    if (this->Older.size() >= compressAt)
+    {
+      this->Compress(static_cast<int>(compressAt / 2), tolerance);
     }
   }
 
@@ -62,23 +75,25 @@ public:
   }
   /// Literal number of candidates (may exceed any integer type).
   double NumberOfCandidates() const { return this->Count; }
-  Vec3 Mean() const { return this->Sum / this->Count; }
+  Vec3 Mean() const { return this->Origin + this->Sum / this->Count; }
   /// RMS distance of the candidates (as represented) to their mean.
   double Spread() const
   {
-    const double v = this->SumSquares / this->Count - this->Mean().squaredNorm();
+    const double v = this->SumSquares / this->Count - (this->Sum / this->Count).squaredNorm();
     return v > 0.0 ? std::sqrt(v) : 0.0;
   }
 
 private:
-  /// Merges the older representatives into `groups` spatially coherent
-  /// groups by recursive median splits along the longest extent.
-  void Compress(int groups);
+  /// Merges coincident older representatives, then, if more than `groups`
+  /// remain, merges them into `groups` spatially coherent groups by
+  /// recursive median splits along the longest extent.
+  void Compress(int groups, double tolerance);
 
   std::vector<WeightedCandidate> Older;
   WeightedCandidate Newest{ Vec3::Zero(), 0.0 };
   bool HasNewest = false;
   double Count = 0.0;
+  Vec3 Origin = Vec3::Zero();
   Vec3 Sum = Vec3::Zero();
   double SumSquares = 0.0;
 };

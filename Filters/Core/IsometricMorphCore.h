@@ -33,8 +33,9 @@ struct MorphOptions
   Method MorphMethod = Method::ShapeSpace;
   Reconstruction MorphReconstruction = Reconstruction::LeastSquares;
   DualTree::ArcWeights Weights = DualTree::ArcWeights::DihedralChange;
-  /// Weighted representatives a point keeps in `Paper` (memory bound).
-  int CandidateBudget = 64;
+  /// `Paper`: weighted candidate representatives stored in all (32 bytes each)
+  /// before nearby candidates are merged; see PaperReconstruction.
+  size_t CandidateBudget = PaperReconstruction::DefaultBudget;
 };
 
 struct MorphFrame

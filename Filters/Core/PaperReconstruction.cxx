@@ -4,6 +4,43 @@
 #include "TrianglePlacement.h"
 
 #include <algorithm>
+#include <limits>
+
+namespace
+{
+// The paper's rule pairs candidates that reached a point along different
+// tree paths; their round-off drifts apart along deep paths, and at double
+// precision that alone leaves relative length errors of 1e-9 on short edges
+// of an exactly rigid morph. Placing in extended precision keeps the rule
+// exact to round-off where it should be.
+imorph::Vec3 PlaceExtended(const imorph::Vec3& a, const imorph::Vec3& b, double lac, double lbc,
+  const imorph::Vec3& n, bool& clamped)
+{
+  using V = Eigen::Matrix<long double, 3, 1>;
+  const V la = a.cast<long double>(), lb = b.cast<long double>(), ln = n.cast<long double>();
+  const V ab = lb - la;
+  const long double d = ab.norm();
+  if (!(d > 0.0L))
+  {
+    return imorph::PlaceThirdPoint(a, b, lac, lbc, n, clamped);
+  }
+  const V u = ab / d;
+  V m = ln.cross(u);
+  const long double mn = m.norm();
+  if (!(mn > 0.0L))
+  {
+    return imorph::PlaceThirdPoint(a, b, lac, lbc, n, clamped);
+  }
+  m /= mn;
+  const long double lac2 = static_cast<long double>(lac) * lac;
+  const long double lbc2 = static_cast<long double>(lbc) * lbc;
+  const long double s = (lac2 - lbc2 + d * d) / (2.0L * d);
+  const long double h2 = lac2 - s * s;
+  clamped = h2 < 0.0L;
+  const long double h = h2 > 0.0L ? std::sqrt(h2) : 0.0L;
+  return (la + s * u + h * m).cast<double>();
+}
+}
 
 namespace imorph
 {
@@ -18,9 +55,24 @@ CandidateStatistics PaperReconstruction::Reconstruct(const MeshTopology& topo, c
   }
   this->LastUpdate.assign(n, -1);
   long long clock = 0;
+  // Candidates closer than this are the same candidate up to round-off.
+  double scale = 0.0;
+  for (Eigen::Index k = 0; k < s.RootPositions.cols(); ++k)
+  {
+    scale = std::max(scale, s.RootPositions.col(k).cwiseAbs().maxCoeff());
+  }
+  scale = std::max(scale, s.Lengths.size() ? s.Lengths.maxCoeff() : 0.0);
+  this->Tolerance = 1e-13 * std::max(scale, 1e-300);
   CandidateStatistics stats;
+  this->Stored = 0;
+  // Adds one weighted candidate to v, merging only once the budget is spent.
   auto add = [&](int v, const Vec3& p, double w) {
-    this->Sets[v].Add(p, w, this->Budget);
+    CandidateSet& set = this->Sets[v];
+    const size_t before = static_cast<size_t>(set.NumberOfRepresentatives());
+    const bool over = this->Stored > this->Budget;
+    stats.Merged = stats.Merged || over;
+    set.Add(p, w, over ? PointFloor : std::numeric_limits<size_t>::max(), this->Tolerance);
+    this->Stored = this->Stored + static_cast<size_t>(set.NumberOfRepresentatives()) - before;
     this->LastUpdate[v] = clock;
   };
 
@@ -46,7 +98,7 @@ CandidateStatistics PaperReconstruction::Reconstruct(const MeshTopology& topo, c
       ++clock;
       add(c[1], b, 1.0);
       ++clock;
-      add(c[2], PlaceThirdPoint(a, b, lca, lbc, normal, clamped), 1.0);
+      add(c[2], PlaceExtended(a, b, lca, lbc, normal, clamped), 1.0);
       stats.ClampedPlacements += clamped ? 1 : 0;
       continue;
     }
@@ -59,9 +111,9 @@ CandidateStatistics PaperReconstruction::Reconstruct(const MeshTopology& topo, c
     auto placeFrom = [&](const WeightedCandidate& c1) {
       const Vec3& pa = aIsNewer ? c0 : c1.Position;
       const Vec3& pb = aIsNewer ? c1.Position : c0;
-      const Vec3 q = PlaceThirdPoint(pa, pb, lca, lbc, normal, clamped);
+      const Vec3 q = PlaceExtended(pa, pb, lca, lbc, normal, clamped);
       stats.ClampedPlacements += clamped ? 1 : 0;
-      this->Sets[c[kc]].Add(q, c1.Weight, this->Budget);
+      add(c[kc], q, c1.Weight);
     };
     // Oldest first, so the pair with v1's newest candidate gives the third
     // point's newest candidate, as in the paper's ordering.
@@ -86,6 +138,7 @@ CandidateStatistics PaperReconstruction::Reconstruct(const MeshTopology& topo, c
     stats.MaxCandidatesPerPoint = std::max(stats.MaxCandidatesPerPoint, set.NumberOfCandidates());
     stats.TotalCandidates += set.NumberOfCandidates();
     stats.MaxRepresentativesPerPoint = std::max(stats.MaxRepresentativesPerPoint, set.NumberOfRepresentatives());
+    stats.StoredRepresentatives += set.NumberOfRepresentatives();
   }
   return stats;
 }

@@ -17,16 +17,25 @@ struct CandidateStatistics
   double MaxCandidatesPerPoint = 0.0; ///< literal count, largest over points
   double TotalCandidates = 0.0;       ///< literal count, all points
   int MaxRepresentativesPerPoint = 0; ///< what was actually stored
+  double StoredRepresentatives = 0.0; ///< all points, at the end of the frame
+  bool Merged = false;                ///< the budget was exceeded: some candidates merged
   int ClampedPlacements = 0;          ///< placements whose height was clamped to 0
 };
 
 class PaperReconstruction
 {
 public:
-  /// `budget`: the most weighted representatives a point keeps before merging
-  /// (memory is at most about 32 * budget bytes per point).
-  explicit PaperReconstruction(int budget = 64)
-    : Budget(std::max(2, budget))
+  /// Memory budget. Every candidate is stored exactly (one weighted
+  /// representative of 32 bytes each) while the total stays within `budget`
+  /// representatives; once it is exceeded, a point whose set reaches
+  /// `PointFloor` representatives has them merged down to PointFloor / 2. So
+  /// storage never exceeds about 32 * (budget + PointFloor * points) bytes.
+  /// The default, 2^22 representatives (128 MiB), keeps the hand exact.
+  static constexpr size_t DefaultBudget = size_t(1) << 22;
+  static constexpr size_t PointFloor = 64;
+
+  explicit PaperReconstruction(size_t budget = DefaultBudget)
+    : Budget(budget)
   {
   }
 
@@ -37,7 +46,9 @@ public:
     const std::vector<int>& thirdPoints, const ShapeSpacePoint& s, Points& x, Eigen::VectorXd& spread);
 
 private:
-  int Budget;
+  size_t Budget;
+  size_t Stored = 0;
+  double Tolerance = 0.0;
   std::vector<CandidateSet> Sets;
   std::vector<long long> LastUpdate;
 };

@@ -1,0 +1,14 @@
+# The VTK module: vtkIsometricMorph, a thin adapter over the core in Core/.
+set(classes
+  vtkIsometricMorph)
+
+vtk_module_add_module(IsometricMorph::IsometricMorphFilters
+  CLASSES ${classes}
+  SOURCES $<TARGET_OBJECTS:IsometricMorphCore>)
+# The core's headers stay private: they are not part of the installed API and
+# are not fed to ParaView's client-server wrapper.
+vtk_module_include(IsometricMorph::IsometricMorphFilters
+  PRIVATE "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Core>")
+vtk_module_link(IsometricMorph::IsometricMorphFilters
+  PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen> $<BUILD_INTERFACE:Boost::headers>)
+add_dependencies(IsometricMorphFilters IsometricMorphCore)

@@ -1,0 +1,193 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkIsometricMorph
+ * @brief   morph between two poses of one triangle mesh as isometrically as possible
+ *
+ * vtkIsometricMorph takes two poses of the same triangle mesh (same number of
+ * points, same triangles in the same order; point i of one corresponds to
+ * point i of the other) and produces the in-between pose S(t) for a morph
+ * parameter t in [0, 1], following Wuhrer, Bose, Shu, O'Rourke and Brunton,
+ * "Morphing of Triangular Meshes in Shape Space". The target is first aligned
+ * rigidly onto the source (optional); both poses are encoded in shape space
+ * (a root point, a root edge direction, every edge length and every triangle
+ * normal), interpolated there (lengths linearly, directions by SLERP) and a
+ * mesh is reconstructed from the interpolated point along the minimum
+ * spanning tree of the dual graph, weighted by the change of dihedral angle.
+ *
+ * Input port 0 ("Input") is the source pose, input port 1 ("Target") the
+ * target pose. The output has the source's cells, point order, point and cell
+ * data, with the points at S(t) and two extra arrays:
+ * - cell array "EdgeLengthDeviation": the largest relative deviation of the
+ *   triangle's edge lengths from the interpolated lengths (0 where the morph
+ *   is exactly isometric to the interpolation);
+ * - point array "ReconstructionSpread": how far the point's candidates
+ *   (Paper) or its triangle copies (LeastSquares) lie, as an RMS distance,
+ *   from the point's final position (0 where all paths agree).
+ * Field data "MorphTime" holds t; for the Paper reconstruction
+ * "MaxCandidatesPerPoint" and "TotalCandidates" hold the literal candidate
+ * counts of the paper's rule.
+ *
+ * Time: the filter reports TIME_STEPS (NumberOfTimeSteps values evenly spaced
+ * on [0, 1]) and TIME_RANGE [0, 1], so ParaView's animation plays the morph.
+ * The requested time (UPDATE_TIME_STEP) is the morph parameter t; without a
+ * requested time, MorphTime is used. t is clamped to [0, 1]. The inputs are
+ * treated as static: the filter does not forward its requested time to them
+ * (a temporal input delivers whatever it delivers without a time request).
+ *
+ * Everything that depends only on the inputs (alignment, encoding, dual
+ * tree, factorisation) is computed once per change of the inputs or of a
+ * setting other than MorphTime and NumberOfTimeSteps; each further time
+ * costs only interpolation and reconstruction.
+ *
+ * @warning The inputs must be triangle meshes (polygons with three points;
+ * vertices, lines and strips are rejected) with identical connectivity.
+ * Bad input gives an error naming the input and the offending point or cell,
+ * and an empty output.
+ *
+ * @sa vtkTemporalInterpolator (the linear blend this filter improves on)
+ */
+
+#ifndef vtkIsometricMorph_h
+#define vtkIsometricMorph_h
+
+#include "IsometricMorphFiltersModule.h" // For export macro
+#include "vtkPolyDataAlgorithm.h"
+
+#include <memory> // For std::unique_ptr
+
+class ISOMETRICMORPHFILTERS_EXPORT vtkIsometricMorph : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkIsometricMorph* New();
+  vtkTypeMacro(vtkIsometricMorph, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// How the in-between poses are made.
+  enum MethodType
+  {
+    SHAPE_SPACE = 0, ///< the paper's shape space (see Reconstruction)
+    LINEAR = 1       ///< linear blend of the aligned point coordinates (baseline)
+  };
+
+  /// How a mesh is rebuilt from an interpolated shape-space point.
+  enum ReconstructionType
+  {
+    LEAST_SQUARES = 0, ///< each triangle along its own tree path, stitched by least squares
+    PAPER = 1          ///< the paper's candidate rule and averaging
+  };
+
+  /// How the dual graph's arcs are weighted for the spanning tree.
+  enum ArcWeightType
+  {
+    DIHEDRAL_CHANGE = 0, ///< |change of signed dihedral angle| (the paper)
+    UNIFORM = 1          ///< all arcs alike (for comparison)
+  };
+
+  /**
+   * Convenience for connecting the target pose (input port 1).
+   */
+  void SetTargetConnection(vtkAlgorithmOutput* output);
+  void SetTargetData(vtkDataObject* target);
+
+  ///@{
+  /**
+   * The morph parameter used when the request carries no time. Default 0.5.
+   */
+  vtkSetClampMacro(MorphTime, double, 0.0, 1.0);
+  vtkGetMacro(MorphTime, double);
+  ///@}
+
+  ///@{
+  /**
+   * Number of time steps reported (evenly spaced on [0, 1]). Default 21.
+   */
+  vtkSetClampMacro(NumberOfTimeSteps, int, 2, 100000);
+  vtkGetMacro(NumberOfTimeSteps, int);
+  ///@}
+
+  ///@{
+  /**
+   * Align the target rigidly onto the source first (Kabsch, never a
+   * reflection). Default on: without it even a rigid motion is morphed
+   * non-isometrically, since SLERP of normals is not a rigid rotation.
+   */
+  vtkSetMacro(Alignment, bool);
+  vtkGetMacro(Alignment, bool);
+  vtkBooleanMacro(Alignment, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Morph method. Default SHAPE_SPACE.
+   */
+  vtkSetClampMacro(Method, int, SHAPE_SPACE, LINEAR);
+  vtkGetMacro(Method, int);
+  void SetMethodToShapeSpace() { this->SetMethod(SHAPE_SPACE); }
+  void SetMethodToLinear() { this->SetMethod(LINEAR); }
+  ///@}
+
+  ///@{
+  /**
+   * Shape-space reconstruction. Default LEAST_SQUARES, several times more
+   * isometric than PAPER on real meshes.
+   */
+  vtkSetClampMacro(Reconstruction, int, LEAST_SQUARES, PAPER);
+  vtkGetMacro(Reconstruction, int);
+  void SetReconstructionToLeastSquares() { this->SetReconstruction(LEAST_SQUARES); }
+  void SetReconstructionToPaper() { this->SetReconstruction(PAPER); }
+  ///@}
+
+  ///@{
+  /**
+   * Weighting of dual-graph arcs for the spanning tree. Default DIHEDRAL_CHANGE.
+   */
+  vtkSetClampMacro(ArcWeights, int, DIHEDRAL_CHANGE, UNIFORM);
+  vtkGetMacro(ArcWeights, int);
+  ///@}
+
+  ///@{
+  /**
+   * PAPER only: the number of weighted candidate representatives (32 bytes
+   * each) stored in all before nearby candidates are merged. Default 2^22
+   * (128 MiB), enough to keep meshes like the hand exact.
+   */
+  vtkSetClampMacro(CandidateBudget, vtkIdType, 1024, VTK_ID_MAX);
+  vtkGetMacro(CandidateBudget, vtkIdType);
+  ///@}
+
+  ///@{
+  /**
+   * Precision of the output points: vtkAlgorithm::DEFAULT_PRECISION (as the
+   * source's points), SINGLE_PRECISION or DOUBLE_PRECISION.
+   */
+  vtkSetClampMacro(OutputPointsPrecision, int, SINGLE_PRECISION, DEFAULT_PRECISION);
+  vtkGetMacro(OutputPointsPrecision, int);
+  ///@}
+
+protected:
+  vtkIsometricMorph();
+  ~vtkIsometricMorph() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double MorphTime = 0.5;
+  int NumberOfTimeSteps = 21;
+  bool Alignment = true;
+  int Method = SHAPE_SPACE;
+  int Reconstruction = LEAST_SQUARES;
+  int ArcWeights = DIHEDRAL_CHANGE;
+  vtkIdType CandidateBudget = vtkIdType(1) << 22;
+  int OutputPointsPrecision = DEFAULT_PRECISION;
+
+private:
+  vtkIsometricMorph(const vtkIsometricMorph&) = delete;
+  void operator=(const vtkIsometricMorph&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+};
+
+#endif

@@ -1,0 +1,177 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="IsometricMorph"
+                 class="vtkIsometricMorph"
+                 label="Isometric Morph">
+      <Documentation
+        long_help="Morph between two poses of one triangle mesh as isometrically as possible."
+        short_help="Isometric morph of two poses.">
+        Isometric Morph produces the in-between pose S(t) of two poses of
+        the same triangle mesh (same points, same triangles in the same
+        order), following Wuhrer et al., "Morphing of Triangular Meshes in
+        Shape Space". The target is aligned rigidly onto the source, both
+        poses are encoded in shape space (edge lengths, triangle normals, a
+        root point and direction), interpolated there and rebuilt along the
+        minimum spanning tree of the dual graph. The filter reports time
+        steps on [0, 1]: play the animation to play the morph. The output
+        carries the cell array EdgeLengthDeviation and the point array
+        ReconstructionSpread, which show where the morph is not isometric.
+      </Documentation>
+
+      <!-- Input ports: the source pose and the target pose. -->
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>
+          The source pose (t = 0): a triangle mesh.
+        </Documentation>
+      </InputProperty>
+      <InputProperty name="Target" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>
+          The target pose (t = 1): the same mesh as Input (same number of
+          points, same triangles in the same order) in another pose.
+        </Documentation>
+      </InputProperty>
+
+      <!-- Settings. -->
+      <IntVectorProperty name="Method" command="SetMethod"
+                         number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="ShapeSpace"/>
+          <Entry value="1" text="Linear"/>
+        </EnumerationDomain>
+        <Documentation>
+          ShapeSpace: the paper's shape-space morph (see Reconstruction).
+          Linear: the linear blend of the aligned point coordinates, for
+          comparison (what the Temporal Interpolator does; it shrinks parts
+          that rotate).
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Reconstruction" command="SetReconstruction"
+                         number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="LeastSquares"/>
+          <Entry value="1" text="Paper"/>
+        </EnumerationDomain>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="Method" value="0"/>
+        </Hints>
+        <Documentation>
+          How a mesh is rebuilt from the interpolated shape-space point.
+          LeastSquares (default): every triangle is placed along its own
+          spanning-tree path, then the pieces are stitched by one sparse
+          least-squares solve; several times more isometric on real meshes.
+          Paper: the paper's rule, each point the mean of its candidate
+          positions (kept within CandidateBudget).
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Alignment" command="SetAlignment"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Align the target rigidly onto the source first (best rotation and
+          translation, never a reflection). Keep it on: without it even a
+          rigid motion is not morphed rigidly.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfTimeSteps" command="SetNumberOfTimeSteps"
+                         number_of_elements="1" default_values="21">
+        <IntRangeDomain name="range" min="2" max="1000"/>
+        <Documentation>
+          Number of time steps reported to the animation, evenly spaced on
+          [0, 1]. Any time in between can still be requested.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MorphTime" command="SetMorphTime"
+                            number_of_elements="1" default_values="0.5">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>
+          The morph parameter used only when the pipeline requests no time
+          (the animation time is used otherwise).
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ArcWeights" command="SetArcWeights"
+                         number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="DihedralChange"/>
+          <Entry value="1" text="Uniform"/>
+        </EnumerationDomain>
+        <Documentation>
+          Weights of the dual-graph arcs for the spanning tree: the change of
+          dihedral angle between the poses (the paper; the tree follows the
+          rigid parts) or uniform (for comparison only).
+        </Documentation>
+      </IntVectorProperty>
+      <IdTypeVectorProperty name="CandidateBudget" command="SetCandidateBudget"
+                            number_of_elements="1" default_values="4194304"
+                            panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1024"/>
+        <Documentation>
+          Paper reconstruction only: how many candidate positions (32 bytes
+          each) are stored in all before nearby candidates are merged into
+          their weighted mean. The paper's rule makes up to 10^17 candidates
+          per point on large meshes; the default (128 MiB) keeps small meshes
+          exact.
+        </Documentation>
+      </IdTypeVectorProperty>
+      <IntVectorProperty name="OutputPointsPrecision" command="SetOutputPointsPrecision"
+                         number_of_elements="1" default_values="2"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Single"/>
+          <Entry value="1" text="Double"/>
+          <Entry value="2" text="Same as input"/>
+        </EnumerationDomain>
+        <Documentation>
+          Precision of the output points.
+        </Documentation>
+      </IntVectorProperty>
+
+      <!-- Information properties: the time steps the animation plays. -->
+      <DoubleVectorProperty name="TimestepValues" information_only="1"
+                            repeatable="1">
+        <TimeStepsInformationHelper/>
+        <Documentation>
+          The morph's time steps, reported to the animation.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TimeRange" information_only="1">
+        <TimeRangeInformationHelper/>
+        <Documentation>
+          The morph's time range, [0, 1].
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <PropertyGroup label="Morph">
+        <Property name="Method"/>
+        <Property name="Reconstruction"/>
+        <Property name="Alignment"/>
+        <Property name="MorphTime"/>
+        <Property name="NumberOfTimeSteps"/>
+      </PropertyGroup>
+      <PropertyGroup label="Advanced">
+        <Property name="ArcWeights"/>
+        <Property name="CandidateBudget"/>
+        <Property name="OutputPointsPrecision"/>
+      </PropertyGroup>
+
+      <Hints>
+        <ShowInMenu category="Temporal"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,0 +1,20 @@
+set(ISOMETRICMORPH_DATA_DIR "${PROJECT_SOURCE_DIR}/Data")
+
+# Core tests: plain C++, no VTK, no display.
+set(core_tests
+  TestEndpoints
+  TestPaperCandidatesFaithful
+  TestPolygonExactness
+  TestRealDataQuality
+  TestRigidMotion
+  TestSlerp)
+foreach (test IN LISTS core_tests)
+  add_executable(${test} Core/${test}.cxx)
+  target_link_libraries(${test} PRIVATE IsometricMorphCore)
+  target_include_directories(${test} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Core")
+  target_compile_definitions(${test} PRIVATE ISOMETRICMORPH_DATA_DIR="${ISOMETRICMORPH_DATA_DIR}")
+  add_test(NAME Core.${test} COMMAND ${test})
+endforeach ()
+
+add_subdirectory(Cxx)
+add_subdirectory(Python)

@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// A rigid motion of a real mesh must be morphed rigidly: with alignment the
+// two poses coincide, and every frame keeps S0's edge lengths exactly:
+// LeastSquares to 1e-9 relative. The paper's rule pairs candidates that came
+// along different tree paths; on a real mesh the rounding of the rotated copy
+// (1e-13 relative on its shortest edges) is amplified along deep paths
+// through thin triangles, measured at up to 4e-9, so Paper is held to 1e-8.
+#include "TestHelpers.h"
+
+#include <Eigen/Geometry>
+
+using namespace imorph;
+
+int main()
+{
+  const PlyMesh horse = ReadPly(test::DataFile("horse-gallop-0001.ply"));
+  const Eigen::Matrix3d rotation =
+    Eigen::AngleAxisd(2.1, Vec3(0.3, -0.5, 0.8).normalized()).toRotationMatrix();
+  const Points moved = (rotation * horse.X).colwise() + Vec3(3.0, -7.0, 11.0);
+  for (Reconstruction r : { Reconstruction::LeastSquares, Reconstruction::Paper })
+  {
+    MorphOptions options;
+    options.MorphReconstruction = r;
+    IsometricMorphCore core;
+    core.Setup(horse.X, moved, horse.Cells, options);
+    const Eigen::VectorXd l0 = EdgeLengths(core.Topology(), horse.X);
+    for (int k = 0; k <= 10; ++k)
+    {
+      const double t = k / 10.0;
+      const MorphFrame f = core.Evaluate(t);
+      const double dev = test::MaxRelativeLengthDeviation(core.Topology(), f.Positions, l0);
+      test::CheckAtMost(dev, r == Reconstruction::LeastSquares ? 1e-9 : 1e-8,
+        std::string(test::Name(r)) + ": max relative edge-length change at t = " + test::Num(t));
+    }
+  }
+  return test::Finish("TestRigidMotion");
+}
