@@ -127,9 +127,15 @@ void vtkIsometricMorph::SetTargetData(vtkDataObject* target)
 }
 
 //------------------------------------------------------------------------------
-int vtkIsometricMorph::FillInputPortInformation(int vtkNotUsed(port), vtkInformation* info)
+int vtkIsometricMorph::FillInputPortInformation(int port, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  if (port == 1)
+  {
+    // Required in practice; optional for the executive so that a missing
+    // target reaches RequestData and gets an error that says what to do.
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
   return 1;
 }
 

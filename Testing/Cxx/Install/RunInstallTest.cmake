@@ -1,0 +1,25 @@
+# cmake --install the build tree into WORK_DIR/prefix, then configure, build
+# and run the outside project in SOURCE_DIR against it.
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  message("${out}")
+  if (NOT rc EQUAL 0)
+    message(FATAL_ERROR "command failed (${rc}): ${ARGN}\n${err}")
+  endif ()
+endfunction()
+
+file(REMOVE_RECURSE "${WORK_DIR}")
+set(prefix "${WORK_DIR}/prefix")
+run("${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${prefix}")
+foreach (installed
+    "include/IsometricMorph/vtkIsometricMorph.h"
+    "lib/cmake/IsometricMorph/IsometricMorphConfig.cmake"
+    "lib/paraview-5.11/plugins/IsometricMorph/IsometricMorph.so")
+  if (NOT EXISTS "${prefix}/${installed}")
+    message(FATAL_ERROR "not installed: ${installed}")
+  endif ()
+endforeach ()
+run("${CMAKE_COMMAND}" -S "${SOURCE_DIR}" -B "${WORK_DIR}/build"
+  "-DIsometricMorph_DIR=${prefix}/lib/cmake/IsometricMorph" "-DVTK_DIR=${VTK_DIR}")
+run("${CMAKE_COMMAND}" --build "${WORK_DIR}/build")
+run("${WORK_DIR}/build/MorphUser" "${DATA_DIR}/horse-gallop-0001.ply" "${DATA_DIR}/horse-gallop-0020.ply")

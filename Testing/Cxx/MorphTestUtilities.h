@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Helpers for the VTK-level tests: an error observer that keeps the text of
+// the last error, readers for the bundled poses, and assertion reporting.
+#ifndef MorphTestUtilities_h
+#define MorphTestUtilities_h
+
+#include "vtkCommand.h"
+#include "vtkNew.h"
+#include "vtkPLYReader.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+
+#include <iostream>
+#include <string>
+
+/// Keeps the message of the last ErrorEvent it observed.
+class ErrorCapture : public vtkCommand
+{
+public:
+  static ErrorCapture* New() { return new ErrorCapture; }
+  void Execute(vtkObject*, unsigned long, void* data) override
+  {
+    this->Message = data ? static_cast<const char*>(data) : "";
+    ++this->Count;
+  }
+  std::string Message;
+  int Count = 0;
+};
+
+inline int& TestFailures()
+{
+  static int failures = 0;
+  return failures;
+}
+
+inline bool Expect(bool ok, const std::string& what)
+{
+  if (!ok)
+  {
+    std::cerr << "FAILED: " << what << "\n";
+    ++TestFailures();
+  }
+  return ok;
+}
+
+inline int TestResult(const char* name)
+{
+  if (TestFailures())
+  {
+    std::cerr << name << ": " << TestFailures() << " check(s) failed\n";
+    return 1;
+  }
+  std::cout << name << ": all checks passed\n";
+  return 0;
+}
+
+inline vtkSmartPointer<vtkPolyData> ReadPose(const std::string& file)
+{
+  vtkNew<vtkPLYReader> reader;
+  reader->SetFileName((std::string(ISOMETRICMORPH_DATA_DIR) + "/" + file).c_str());
+  reader->Update();
+  vtkSmartPointer<vtkPolyData> pose = reader->GetOutput();
+  return pose;
+}
+
+#endif

@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Bad input never crashes and never corrupts: each case gives an error that
+// names the problem, an empty output, and leaves the inputs untouched.
+#include "MorphTestUtilities.h"
+#include "vtkIsometricMorph.h"
+
+#include "vtkCellArray.h"
+#include "vtkIdList.h"
+#include "vtkPoints.h"
+
+#include <cmath>
+#include <cstring>
+
+namespace
+{
+vtkSmartPointer<vtkPolyData> Copy(vtkPolyData* pd)
+{
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->DeepCopy(pd);
+  return copy;
+}
+
+bool SamePoints(vtkPolyData* a, vtkPolyData* b)
+{
+  if (a->GetNumberOfPoints() != b->GetNumberOfPoints())
+  {
+    return false;
+  }
+  for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
+  {
+    double p[3], q[3];
+    a->GetPoint(i, p);
+    b->GetPoint(i, q);
+    // Bitwise, so that a NaN planted on purpose compares equal to itself.
+    if (std::memcmp(p, q, sizeof(p)) != 0)
+    {
+      return false;
+    }
+  }
+  return a->GetNumberOfCells() == b->GetNumberOfCells();
+}
+
+// Runs the morph on (source, target) and checks the error text and the empty output.
+void ExpectError(const char* name, vtkPolyData* source, vtkPolyData* target, const std::string& expected)
+{
+  auto sourceBefore = Copy(source);
+  auto targetBefore = target ? Copy(target) : nullptr;
+  vtkNew<vtkIsometricMorph> morph;
+  vtkNew<ErrorCapture> errors;
+  morph->AddObserver(vtkCommand::ErrorEvent, errors);
+  morph->SetInputData(0, source);
+  if (target)
+  {
+    morph->SetTargetData(target);
+  }
+  morph->Update();
+  std::cout << name << ": " << errors.Get()->Message << "\n";
+  Expect(errors.Get()->Message.find(expected) != std::string::npos,
+    std::string(name) + ": expected an error containing '" + expected + "', got '" +
+      errors.Get()->Message + "'");
+  Expect(morph->GetOutput()->GetNumberOfPoints() == 0 && morph->GetOutput()->GetNumberOfCells() == 0,
+    std::string(name) + ": expected an empty output");
+  Expect(SamePoints(source, sourceBefore), std::string(name) + ": source untouched");
+  Expect(!target || SamePoints(target, targetBefore), std::string(name) + ": target untouched");
+}
+}
+
+int main()
+{
+  auto horse0 = ReadPose("horse-gallop-0001.ply");
+  auto horse1 = ReadPose("horse-gallop-0020.ply");
+  auto hand = ReadPose("hand-0.ply");
+
+  ExpectError("different point counts", horse0, hand, "8431 points but Target (port 1, target pose) has 1515");
+
+  // Same points, one triangle's order changed.
+  auto shuffled = Copy(horse1);
+  vtkNew<vtkIdList> ids;
+  shuffled->GetCellPoints(17, ids);
+  const vtkIdType swapped[3] = { ids->GetId(1), ids->GetId(0), ids->GetId(2) };
+  shuffled->GetPolys()->ReplaceCellAtId(17, 3, swapped);
+  ExpectError("different triangles", horse0, shuffled, "triangle 17 differs");
+
+  ExpectError("missing target", horse0, nullptr, "Target (port 1, target pose) is missing");
+
+  // A quad among the triangles.
+  auto quad = Copy(horse0);
+  vtkNew<vtkCellArray> polys;
+  polys->DeepCopy(quad->GetPolys());
+  const vtkIdType q[4] = { 0, 1, 2, 3 };
+  polys->InsertNextCell(4, q);
+  quad->SetPolys(polys);
+  auto quad1 = Copy(horse1);
+  quad1->SetPolys(polys);
+  ExpectError("non-triangle cell", quad, quad1, "cell 16843 has 4 points");
+
+  // A non-finite coordinate.
+  auto nan = Copy(horse1);
+  nan->GetPoints()->SetPoint(42, std::nan(""), 0.0, 0.0);
+  ExpectError("non-finite point", horse0, nan, "target pose point 42 has a non-finite coordinate");
+
+  // After errors, good input works again with the same filter object.
+  vtkNew<vtkIsometricMorph> morph;
+  morph->SetInputData(0, horse0);
+  morph->SetTargetData(hand);
+  vtkNew<ErrorCapture> errors;
+  morph->AddObserver(vtkCommand::ErrorEvent, errors);
+  morph->Update();
+  morph->SetTargetData(horse1);
+  morph->Update();
+  Expect(morph->GetOutput()->GetNumberOfPoints() == 8431, "the filter recovers once the input is fixed");
+  return TestResult("TestMorphBadInput");
+}

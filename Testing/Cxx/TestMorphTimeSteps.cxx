@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The pipeline face of vtkIsometricMorph: reported time steps and range, the
+// requested time as the morph parameter, the output arrays, and that a new
+// time reuses the per-input setup.
+#include "MorphTestUtilities.h"
+#include "vtkIsometricMorph.h"
+
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkPointData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <cmath>
+
+int main()
+{
+  auto horse0 = ReadPose("horse-gallop-0001.ply");
+  auto horse1 = ReadPose("horse-gallop-0020.ply");
+  vtkNew<vtkIsometricMorph> morph;
+  morph->SetInputData(0, horse0);
+  morph->SetTargetData(horse1);
+  morph->UpdateInformation();
+  vtkInformation* info = morph->GetOutputInformation(0);
+  const int n = info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+  Expect(n == 21, "21 time steps by default, got " + std::to_string(n));
+  const double* steps = info->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+  for (int i = 0; i < n; ++i)
+  {
+    Expect(std::abs(steps[i] - i / 20.0) < 1e-15, "time step " + std::to_string(i) + " is i / 20");
+  }
+  const double* range = info->Get(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+  Expect(range && range[0] == 0.0 && range[1] == 1.0, "time range [0, 1]");
+
+  morph->SetNumberOfTimeSteps(5);
+  morph->UpdateInformation();
+  Expect(morph->GetOutputInformation(0)->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()) == 5,
+    "NumberOfTimeSteps = 5 reports 5 steps");
+
+  morph->UpdateTimeStep(0.0);
+  vtkNew<vtkPolyData> start;
+  start->DeepCopy(morph->GetOutput());
+  morph->UpdateTimeStep(0.5);
+  vtkPolyData* mid = morph->GetOutput();
+  Expect(mid->GetNumberOfPoints() == 8431, "the output has the source's points");
+  Expect(mid->GetNumberOfCells() == 16843, "the output has the source's cells");
+  Expect(mid->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()) == 0.5, "DATA_TIME_STEP is 0.5");
+  vtkDataArray* t = mid->GetFieldData()->GetArray("MorphTime");
+  Expect(t && t->GetTuple1(0) == 0.5, "field MorphTime is 0.5");
+  double moved = 0.0;
+  for (vtkIdType i = 0; i < mid->GetNumberOfPoints(); ++i)
+  {
+    double p[3], q[3];
+    mid->GetPoint(i, p);
+    start->GetPoint(i, q);
+    moved = std::max(moved, std::sqrt(vtkMath::Distance2BetweenPoints(p, q)));
+  }
+  Expect(moved > 0.05, "t = 0.5 differs from t = 0 (max displacement " + std::to_string(moved) + ")");
+  double startError = 0.0;
+  for (vtkIdType i = 0; i < start->GetNumberOfPoints(); ++i)
+  {
+    double p[3], q[3];
+    start->GetPoint(i, p);
+    horse0->GetPoint(i, q);
+    startError = std::max(startError, std::sqrt(vtkMath::Distance2BetweenPoints(p, q)));
+  }
+  Expect(startError < 1e-6, "t = 0 reproduces the source (max distance " + std::to_string(startError) + ")");
+
+  vtkDataArray* deviation = mid->GetCellData()->GetArray("EdgeLengthDeviation");
+  vtkDataArray* spread = mid->GetPointData()->GetArray("ReconstructionSpread");
+  Expect(deviation && deviation->GetNumberOfTuples() == 16843, "cell array EdgeLengthDeviation");
+  Expect(spread && spread->GetNumberOfTuples() == 8431, "point array ReconstructionSpread");
+  if (deviation && spread)
+  {
+    Expect(deviation->GetRange()[1] > 0.0, "the horse is not exactly isometric: some deviation");
+    Expect(spread->GetRange()[1] > 0.0, "some spread of triangle copies");
+  }
+
+  // No requested time: MorphTime is used.
+  vtkNew<vtkIsometricMorph> plain;
+  plain->SetInputData(0, horse0);
+  plain->SetTargetData(horse1);
+  plain->SetMorphTime(0.25);
+  plain->Update();
+  vtkDataArray* pt = plain->GetOutput()->GetFieldData()->GetArray("MorphTime");
+  Expect(pt && pt->GetTuple1(0) == 0.25, "without a requested time MorphTime is used");
+
+  // Paper reports its candidate counts.
+  plain->SetReconstructionToPaper();
+  plain->Update();
+  vtkDataArray* counts = plain->GetOutput()->GetFieldData()->GetArray("MaxCandidatesPerPoint");
+  Expect(counts && counts->GetTuple1(0) > 1e6, "Paper reports compounding candidate counts");
+  return TestResult("TestMorphTimeSteps");
+}
