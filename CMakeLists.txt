@@ -72,6 +72,7 @@ set(ISOMETRICMORPH_PLUGIN_PATH
   "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/IsometricMorph/IsometricMorph.so")
 
 add_subdirectory(Examples)
+add_subdirectory(Benchmarks)
 
 if (BUILD_TESTING)
   enable_testing()

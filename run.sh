@@ -1,0 +1,94 @@
+#!/usr/bin/env bash
+# IsometricMorph: the one entry point.
+#   ./run.sh demo    install what is missing, build, morph the bundled horse poses into out/demo/
+#   ./run.sh test    install what is missing, build, run every test (ctest under xvfb-run)
+#   ./run.sh bench   install what is missing, build, benchmark on ../shared/data into out/bench/
+#   ./run.sh build   install what is missing and build only
+set -euo pipefail
+cd "$(dirname "$0")"
+ROOT=$PWD
+BUILD=$ROOT/build
+JOBS=$(nproc)
+
+# Debian 12 packages: ParaView 5.11 and its development files, the dev
+# packages its CMake configuration looks for (Qt5 and VTK's third-party
+# libraries; each one was found missing by configuring against a bare
+# paraview-dev), Eigen and the Boost Graph Library for the core, and Xvfb for
+# rendering without a display.
+PACKAGES=(
+  cmake ninja-build g++ pkg-config
+  paraview paraview-dev python3-paraview
+  libeigen3-dev libboost-graph-dev
+  qtbase5-dev qttools5-dev libqt5svg5-dev qtxmlpatterns5-dev-tools libqt5x11extras5-dev libqt5opengl5-dev
+  libutfcpp-dev libhdf5-dev libogg-dev libtheora-dev libswscale-dev libgl2ps-dev libnetcdf-dev
+  libgdal-dev libopenmpi-dev libglew-dev libdouble-conversion-dev
+  xvfb xauth
+)
+
+setup() {
+  local missing=()
+  for p in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  if ((${#missing[@]})); then
+    echo "== installing: ${missing[*]}"
+    local sudo=""
+    [ "$(id -u)" -ne 0 ] && sudo=sudo
+    export DEBIAN_FRONTEND=noninteractive
+    $sudo apt-get update -qq
+    $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+  fi
+}
+
+build() {
+  setup
+  if [ ! -f "$BUILD/build.ninja" ]; then
+    echo "== configuring $BUILD"
+    cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release >"$ROOT/.configure.log" 2>&1 ||
+      { cat "$ROOT/.configure.log"; exit 1; }
+  fi
+  echo "== building"
+  cmake --build "$BUILD" -j "$JOBS" >"$ROOT/.build.log" 2>&1 || { tail -50 "$ROOT/.build.log"; exit 1; }
+}
+
+plugin() { echo "$BUILD/lib/paraview-5.11/plugins/IsometricMorph/IsometricMorph.so"; }
+
+demo() {
+  build
+  local out=$ROOT/out/demo
+  rm -rf "$out" && mkdir -p "$out"
+  echo "== morph of the bundled horse poses (C++ pipeline): 21 frames"
+  "$BUILD/bin/MorphPLY" Data/horse-gallop-0001.ply Data/horse-gallop-0020.ply "$out/horse" 21
+  echo "== renderings, shape space beside the linear blend (pvpython and the plugin)"
+  xvfb-run -a -s "-screen 0 1280x1024x24" pvpython Examples/demo_render.py "$(plugin)" Data "$out"
+  echo "== metrics (SPEC.md), shape space vs linear blend"
+  "$BUILD/bin/MorphBenchmark" --frames 20 --methods Linear,LeastSquares,Paper --csv "$out/metrics.csv" \
+    horse Data/horse-gallop-0001.ply Data/horse-gallop-0020.ply
+  echo "== wrote $out"
+  ls "$out" | sed -n '1,3p;$p'
+}
+
+run_tests() {
+  build
+  cd "$BUILD"
+  xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure -j 2
+}
+
+bench() {
+  build
+  local shared=$ROOT/../shared/data out=$ROOT/out/bench
+  mkdir -p "$out"
+  "$BUILD/bin/MorphBenchmark" --frames 20 --csv "$out/methods.csv" \
+    horse "$shared/horse/horse-gallop-0001.ply" "$shared/horse/horse-gallop-0020.ply" \
+    elephant "$shared/elephant/elephant-pose-reference.ply" "$shared/elephant/elephant-pose-2.ply" \
+    cactus "$shared/cactus/cactus-0.ply" "$shared/cactus/cactus-18.ply" \
+    hand "$shared/hand/hand-0.ply" "$shared/hand/hand-20.ply" | tee "$out/methods.txt"
+}
+
+case "${1:-}" in
+  demo) demo ;;
+  test) run_tests ;;
+  bench) bench ;;
+  build) build ;;
+  *) sed -n '2,6p' "$0"; exit 2 ;;
+esac
