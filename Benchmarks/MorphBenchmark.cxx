@@ -82,6 +82,7 @@ struct Row
 {
   std::string Mesh, Method;
   long long Triangles = 0;
+  // PeakMB: peak resident memory of the whole process so far.
   double Setup = 0, Frame = 0, PeakMB = 0, Q = 0, Endpoint = 0;
   imorph::FrameMetrics At[3];
   double MaxCandidates = 0, TotalCandidates = 0;
@@ -151,11 +152,21 @@ int main(int argc, char* argv[])
         morph->SetReconstructionToPaper();
       }
 
-      // Setup: the first update does setup and one frame; the frame part is
-      // subtracted using the median frame time measured afterwards.
-      const auto t0 = Clock::now();
+      // Setup (alignment, encoding, dual tree, factorisation) timed on the
+      // core with the filter's options; frames timed through the filter.
+      {
+        imorph::MorphOptions options;
+        options.MorphMethod = method == "Linear" ? imorph::Method::Linear : imorph::Method::ShapeSpace;
+        options.MorphReconstruction =
+          method == "Paper" ? imorph::Reconstruction::Paper : imorph::Reconstruction::LeastSquares;
+        const imorph::Points x0 = ToPoints(source), x1 = ToPoints(target);
+        const imorph::Triangles cells = ToTriangles(source);
+        imorph::IsometricMorphCore core;
+        const auto t0 = Clock::now();
+        core.Setup(x0, x1, cells, options);
+        row.Setup = Seconds(t0, Clock::now());
+      }
       morph->UpdateTimeStep(0.5);
-      const double first = Seconds(t0, Clock::now());
       std::vector<double> times;
       for (int k = 0; k < frames; ++k)
       {
@@ -165,7 +176,6 @@ int main(int argc, char* argv[])
       }
       std::nth_element(times.begin(), times.begin() + times.size() / 2, times.end());
       row.Frame = times[times.size() / 2];
-      row.Setup = std::max(0.0, first - row.Frame);
 
       // Metrics, against the same alignment the filter used.
       imorph::IsometricMorphCore reference;
