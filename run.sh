@@ -61,6 +61,8 @@ demo() {
   "$BUILD/bin/MorphPLY" Data/horse-gallop-0001.ply Data/horse-gallop-0020.ply "$out/horse" 21
   echo "== renderings, shape space beside the linear blend (pvpython and the plugin)"
   xvfb-run -a -s "-screen 0 1280x1024x24" pvpython Examples/demo_render.py "$(plugin)" Data "$out"
+  echo "== skeleton morph, walk frame 0 to 240 (pvpython and the plugin)"
+  xvfb-run -a -s "-screen 0 1280x1024x24" pvpython Examples/demo_skeleton.py "$(plugin)" Data "$out"
   echo "== metrics (SPEC.md), shape space vs linear blend"
   "$BUILD/bin/MorphBenchmark" --frames 20 --methods Linear,LeastSquares,Paper --csv "$out/metrics.csv" \
     horse Data/horse-gallop-0001.ply Data/horse-gallop-0020.ply

@@ -2,6 +2,7 @@
 #include "vtkIsometricMorph.h"
 
 #include "IsometricMorphCore.h"
+#include "SkeletonShapeSpace.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -16,6 +17,7 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <vector>
 
@@ -39,24 +41,69 @@ imorph::Points ToPoints(vtkPoints* points)
   return x;
 }
 
-// The triangles of a pose, or an error text naming the first offending cell.
-bool ToTriangles(vtkPolyData* pd, int port, imorph::Triangles& cells, std::string& error)
+// What a pose is made of: triangles (a surface) or line segments (a skeleton).
+struct PoseCells
+{
+  bool Skeleton = false;
+  imorph::Triangles Triangles;
+  std::vector<imorph::Bone> Bones;
+  /// Skeleton: for each line cell, its first bone and bone count (polylines hold several).
+  std::vector<std::pair<int, int>> LineBones;
+};
+
+// The cells of a pose, or false with an error text naming the first offending cell.
+bool ExtractCells(vtkPolyData* pd, int port, PoseCells& cells, std::string& error)
 {
   std::ostringstream msg;
-  if (pd->GetNumberOfVerts() + pd->GetNumberOfLines() + pd->GetNumberOfStrips() > 0)
+  const vtkIdType nl = pd->GetNumberOfLines(), np = pd->GetNumberOfPolys();
+  if (nl > 0 && np > 0)
   {
-    msg << PortName(port) << " has " << pd->GetNumberOfVerts() << " vertex, "
-        << pd->GetNumberOfLines() << " line and " << pd->GetNumberOfStrips()
-        << " strip cells; only triangles can be morphed (apply Triangulate first for strips)";
+    msg << PortName(port) << " mixes " << np << " polygons and " << nl
+        << " lines; give either a triangle mesh or a skeleton of lines";
+    error = msg.str();
+    return false;
+  }
+  if (pd->GetNumberOfStrips() > 0)
+  {
+    msg << PortName(port) << " has " << pd->GetNumberOfStrips()
+        << " triangle strips; apply Triangulate first";
+    error = msg.str();
+    return false;
+  }
+  vtkIdType npts;
+  const vtkIdType* ids;
+  vtkIdType c = 0;
+  if (nl > 0)
+  {
+    // A skeleton: every segment of every line or polyline is a bone. Vertex
+    // cells, if any, only mark joints and pass through.
+    cells.Skeleton = true;
+    vtkCellArray* lines = pd->GetLines();
+    for (lines->InitTraversal(); lines->GetNextCell(npts, ids); ++c)
+    {
+      if (npts < 2)
+      {
+        msg << PortName(port) << " line cell " << c << " has " << npts << " point; a bone needs two";
+        error = msg.str();
+        return false;
+      }
+      cells.LineBones.emplace_back(static_cast<int>(cells.Bones.size()), static_cast<int>(npts - 1));
+      for (vtkIdType k = 0; k + 1 < npts; ++k)
+      {
+        cells.Bones.push_back({ static_cast<int>(ids[k]), static_cast<int>(ids[k + 1]) });
+      }
+    }
+    return true;
+  }
+  if (pd->GetNumberOfVerts() > 0)
+  {
+    msg << PortName(port) << " has " << pd->GetNumberOfVerts()
+        << " vertex cells; only triangle meshes and line skeletons can be morphed";
     error = msg.str();
     return false;
   }
   vtkCellArray* polys = pd->GetPolys();
-  cells.clear();
-  cells.reserve(polys->GetNumberOfCells());
-  vtkIdType npts;
-  const vtkIdType* ids;
-  vtkIdType c = 0;
+  cells.Triangles.reserve(polys->GetNumberOfCells());
   for (polys->InitTraversal(); polys->GetNextCell(npts, ids); ++c)
   {
     if (npts != 3)
@@ -66,12 +113,60 @@ bool ToTriangles(vtkPolyData* pd, int port, imorph::Triangles& cells, std::strin
       error = msg.str();
       return false;
     }
-    cells.push_back({ static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]) });
+    cells.Triangles.push_back(
+      { static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]) });
   }
-  if (cells.empty())
+  if (cells.Triangles.empty())
   {
-    error = std::string(PortName(port)) + " has no triangles";
+    error = std::string(PortName(port)) + " has no triangles and no lines";
     return false;
+  }
+  return true;
+}
+
+// Both poses must be one mesh: same kind, same cells in the same order.
+bool SameCells(const PoseCells& a, const PoseCells& b, std::string& error)
+{
+  std::ostringstream msg;
+  if (a.Skeleton != b.Skeleton)
+  {
+    msg << PortName(0) << " is a " << (a.Skeleton ? "skeleton" : "triangle mesh") << " but "
+        << PortName(1) << " is a " << (b.Skeleton ? "skeleton" : "triangle mesh");
+    error = msg.str();
+    return false;
+  }
+  const char* what = a.Skeleton ? "bone" : "triangle";
+  const size_t na = a.Skeleton ? a.Bones.size() : a.Triangles.size();
+  const size_t nb = b.Skeleton ? b.Bones.size() : b.Triangles.size();
+  if (na != nb)
+  {
+    msg << PortName(0) << " has " << na << " " << what << "s but " << PortName(1) << " has " << nb
+        << "; both must be poses of the same mesh";
+    error = msg.str();
+    return false;
+  }
+  for (size_t c = 0; c < na; ++c)
+  {
+    const int* x = a.Skeleton ? a.Bones[c].data() : a.Triangles[c].data();
+    const int* y = b.Skeleton ? b.Bones[c].data() : b.Triangles[c].data();
+    const int k = a.Skeleton ? 2 : 3;
+    if (!std::equal(x, x + k, y))
+    {
+      msg << what << " " << c << " differs: (";
+      for (int i = 0; i < k; ++i)
+      {
+        msg << (i ? ", " : "") << x[i];
+      }
+      msg << ") in " << PortName(0) << ", (";
+      for (int i = 0; i < k; ++i)
+      {
+        msg << (i ? ", " : "") << y[i];
+      }
+      msg << ") in " << PortName(1) << "; both poses must have the same " << what
+          << "s in the same order";
+      error = msg.str();
+      return false;
+    }
   }
   return true;
 }
@@ -96,7 +191,11 @@ void AddScalarField(vtkFieldData* fd, const char* name, double value)
 struct vtkIsometricMorph::Internals
 {
   imorph::IsometricMorphCore Core;
+  imorph::SkeletonMorph Skeleton;
+  PoseCells Cells;
+  bool Ready = false;
   imorph::MorphOptions Options;
+  int RootPoint = -1;
   vtkMTimeType SourceTime = 0;
   vtkMTimeType TargetTime = 0;
   vtkPolyData* Source = nullptr; // identity only, never dereferenced
@@ -210,14 +309,14 @@ int vtkIsometricMorph::RequestData(vtkInformation* vtkNotUsed(request),
     return !this->GetAbortExecute();
   };
   Internals& in = *this->Internal;
-  const bool stale = !in.Core.IsReady() || in.Source != source || in.Target != target ||
+  const bool stale = !in.Ready || in.Source != source || in.Target != target ||
     in.SourceTime != source->GetMTime() || in.TargetTime != target->GetMTime() ||
-    !SameOptions(in.Options, options);
+    !SameOptions(in.Options, options) || in.RootPoint != this->RootPoint;
   try
   {
     if (stale)
     {
-      in.Source = nullptr;
+      in.Ready = false;
       if (source->GetNumberOfPoints() != target->GetNumberOfPoints())
       {
         vtkErrorMacro(<< PortName(0) << " has " << source->GetNumberOfPoints() << " points but "
@@ -225,41 +324,62 @@ int vtkIsometricMorph::RequestData(vtkInformation* vtkNotUsed(request),
                       << "; both must be poses of the same mesh");
         return 1;
       }
-      imorph::Triangles cells, targetCells;
+      PoseCells cells, targetCells;
       std::string error;
-      if (!ToTriangles(source, 0, cells, error) || !ToTriangles(target, 1, targetCells, error))
+      if (!ExtractCells(source, 0, cells, error) || !ExtractCells(target, 1, targetCells, error) ||
+        !SameCells(cells, targetCells, error))
       {
         vtkErrorMacro(<< error);
         return 1;
       }
-      if (cells.size() != targetCells.size())
+      if (cells.Skeleton)
       {
-        vtkErrorMacro(<< PortName(0) << " has " << cells.size() << " triangles but " << PortName(1)
-                      << " has " << targetCells.size() << "; both must be poses of the same mesh");
-        return 1;
+        in.Skeleton.Setup(ToPoints(source->GetPoints()), ToPoints(target->GetPoints()), cells.Bones,
+          options.Align,
+          static_cast<int>(this->RootPoint));
       }
-      const auto diff = std::mismatch(cells.begin(), cells.end(), targetCells.begin());
-      if (diff.first != cells.end())
+      else
       {
-        const auto c = diff.first - cells.begin();
-        vtkErrorMacro(<< "triangle " << c << " differs: (" << (*diff.first)[0] << ", "
-                      << (*diff.first)[1] << ", " << (*diff.first)[2] << ") in " << PortName(0)
-                      << ", (" << (*diff.second)[0] << ", " << (*diff.second)[1] << ", "
-                      << (*diff.second)[2] << ") in " << PortName(1)
-                      << "; both poses must have the same triangles in the same order");
-        return 1;
+        in.Core.Setup(ToPoints(source->GetPoints()), ToPoints(target->GetPoints()), cells.Triangles,
+          options, [&](double v) { return progress(0.5 * v); });
       }
-      in.Core.Setup(ToPoints(source->GetPoints()), ToPoints(target->GetPoints()), cells, options,
-        [&](double v) { return progress(0.5 * v); });
+      in.Cells = std::move(cells);
       in.Options = options;
+      in.RootPoint = this->RootPoint;
       in.Source = source;
       in.Target = target;
       in.SourceTime = source->GetMTime();
       in.TargetTime = target->GetMTime();
+      in.Ready = true;
     }
 
-    const imorph::MorphFrame frame =
-      in.Core.Evaluate(t, [&](double v) { return progress(stale ? 0.5 + 0.5 * v : v); });
+    imorph::MorphFrame frame;
+    if (in.Cells.Skeleton)
+    {
+      frame.Positions = options.MorphMethod == imorph::Method::Linear
+        ? imorph::Points((1.0 - t) * in.Skeleton.Source() + t * in.Skeleton.AlignedTarget())
+        : in.Skeleton.Evaluate(t);
+      frame.PointSpread.setZero(frame.Positions.cols());
+      // Per line cell, the largest relative deviation of its bones' lengths.
+      frame.CellLengthDeviation.setZero(static_cast<Eigen::Index>(in.Cells.LineBones.size()));
+      for (size_t c = 0; c < in.Cells.LineBones.size(); ++c)
+      {
+        for (int b = in.Cells.LineBones[c].first;
+             b < in.Cells.LineBones[c].first + in.Cells.LineBones[c].second; ++b)
+        {
+          const double target = in.Skeleton.InterpolatedLength(b, t);
+          const auto& bone = in.Cells.Bones[b];
+          const double l = (frame.Positions.col(bone[1]) - frame.Positions.col(bone[0])).norm();
+          const double dev = target > 0.0 ? std::abs(l - target) / target : std::abs(l - target);
+          frame.CellLengthDeviation[c] = std::max(frame.CellLengthDeviation[c], dev);
+        }
+      }
+      this->UpdateProgress(1.0);
+    }
+    else
+    {
+      frame = in.Core.Evaluate(t, [&](double v) { return progress(stale ? 0.5 + 0.5 * v : v); });
+    }
 
     output->ShallowCopy(source);
     vtkNew<vtkPoints> points;
@@ -298,7 +418,7 @@ int vtkIsometricMorph::RequestData(vtkInformation* vtkNotUsed(request),
     vtkNew<vtkFieldData> fd;
     fd->ShallowCopy(source->GetFieldData());
     AddScalarField(fd, "MorphTime", t);
-    if (options.MorphMethod == imorph::Method::ShapeSpace &&
+    if (!in.Cells.Skeleton && options.MorphMethod == imorph::Method::ShapeSpace &&
       options.MorphReconstruction == imorph::Reconstruction::Paper)
     {
       AddScalarField(fd, "MaxCandidatesPerPoint", frame.Candidates.MaxCandidatesPerPoint);
@@ -339,5 +459,6 @@ void vtkIsometricMorph::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ArcWeights: " << (this->ArcWeights == UNIFORM ? "Uniform" : "DihedralChange")
      << "\n";
   os << indent << "CandidateBudget: " << this->CandidateBudget << "\n";
+  os << indent << "RootPoint: " << this->RootPoint << "\n";
   os << indent << "OutputPointsPrecision: " << this->OutputPointsPrecision << "\n";
 }

@@ -14,6 +14,13 @@
  * mesh is reconstructed from the interpolated point along the minimum
  * spanning tree of the dual graph, weighted by the change of dihedral angle.
  *
+ * Skeletons (Section 4 of the paper) are morphed too: polydata whose cells
+ * are lines or polylines forming a tree or a forest of joints. Each tree's
+ * root is RootPoint when it lies in that tree, else the tree's
+ * lowest-numbered point; the root moves linearly, every bone keeps its
+ * linearly interpolated length and its direction away from the root turns
+ * by SLERP, so the result is exact. Vertex cells may accompany the lines.
+ *
  * Input port 0 ("Input") is the source pose, input port 1 ("Target") the
  * target pose. The output has the source's cells, point order, point and cell
  * data, with the points at S(t) and two extra arrays:
@@ -40,7 +47,8 @@
  * costs only interpolation and reconstruction.
  *
  * @warning The inputs must be triangle meshes (polygons with three points;
- * vertices, lines and strips are rejected) with identical connectivity.
+ * strips and other polygons are rejected) or line skeletons without cycles,
+ * with identical connectivity; a mix of triangles and lines is rejected.
  * Bad input gives an error naming the input and the offending point or cell,
  * and an empty output.
  *
@@ -157,6 +165,15 @@ public:
 
   ///@{
   /**
+   * Skeletons: the joint to root its tree at; -1 (default) roots every tree
+   * at its lowest-numbered point. Other trees keep the default.
+   */
+  vtkSetClampMacro(RootPoint, vtkIdType, -1, VTK_ID_MAX);
+  vtkGetMacro(RootPoint, vtkIdType);
+  ///@}
+
+  ///@{
+  /**
    * Precision of the output points: vtkAlgorithm::DEFAULT_PRECISION (as the
    * source's points), SINGLE_PRECISION or DOUBLE_PRECISION.
    */
@@ -180,6 +197,7 @@ protected:
   int Reconstruction = LEAST_SQUARES;
   int ArcWeights = DIHEDRAL_CHANGE;
   vtkIdType CandidateBudget = vtkIdType(1) << 22;
+  vtkIdType RootPoint = -1;
   int OutputPointsPrecision = DEFAULT_PRECISION;
 
 private:

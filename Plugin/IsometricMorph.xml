@@ -28,7 +28,8 @@
           <DataType value="vtkPolyData"/>
         </DataTypeDomain>
         <Documentation>
-          The source pose (t = 0): a triangle mesh.
+          The source pose (t = 0): a triangle mesh, or a skeleton made of
+          line cells forming a tree.
         </Documentation>
       </InputProperty>
       <InputProperty name="Target" port_index="1" command="SetInputConnection">
@@ -128,6 +129,16 @@
           exact.
         </Documentation>
       </IdTypeVectorProperty>
+      <IdTypeVectorProperty name="RootPoint" command="SetRootPoint"
+                            number_of_elements="1" default_values="-1"
+                            panel_visibility="advanced">
+        <IntRangeDomain name="range" min="-1"/>
+        <Documentation>
+          Skeletons only: the joint (point id) whose tree is rooted there; the
+          root moves linearly and every bone's direction is taken pointing
+          away from it. -1 roots every tree at its lowest-numbered point.
+        </Documentation>
+      </IdTypeVectorProperty>
       <IntVectorProperty name="OutputPointsPrecision" command="SetOutputPointsPrecision"
                          number_of_elements="1" default_values="2"
                          panel_visibility="advanced">
@@ -166,6 +177,7 @@
       <PropertyGroup label="Advanced">
         <Property name="ArcWeights"/>
         <Property name="CandidateBudget"/>
+        <Property name="RootPoint"/>
         <Property name="OutputPointsPrecision"/>
       </PropertyGroup>
 

@@ -7,6 +7,7 @@ set(core_tests
   TestPolygonExactness
   TestRealDataQuality
   TestRigidMotion
+  TestSkeletonSynthetic
   TestSlerp)
 foreach (test IN LISTS core_tests)
   add_executable(${test} Core/${test}.cxx)

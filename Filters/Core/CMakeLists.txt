@@ -11,6 +11,7 @@ add_library(IsometricMorphCore OBJECT
   PaperReconstruction.cxx
   RigidAlignment.cxx
   ShapeSpaceEncoding.cxx
+  SkeletonShapeSpace.cxx
   Slerp.cxx
   TreePlacement.cxx)
 target_include_directories(IsometricMorphCore PUBLIC

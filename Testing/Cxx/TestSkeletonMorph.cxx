@@ -1,0 +1,183 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Skeleton morphing through vtkIsometricMorph on the bundled walk: exact bone
+// lengths, exact endpoints, continuity, point data passed through, and the
+// refusals (a cycle, lines mixed with triangles, mismatched point counts).
+#include "MorphTestUtilities.h"
+#include "vtkIsometricMorph.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkIntArray.h"
+#include "vtkMath.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkXMLPolyDataReader.h"
+
+#include <cmath>
+#include <vector>
+
+namespace
+{
+vtkSmartPointer<vtkPolyData> ReadSkeleton(const char* file)
+{
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName((std::string(ISOMETRICMORPH_DATA_DIR) + "/" + file).c_str());
+  reader->Update();
+  vtkSmartPointer<vtkPolyData> pd = reader->GetOutput();
+  return pd;
+}
+
+double Distance(vtkPolyData* pd, vtkIdType i, vtkIdType j)
+{
+  double p[3], q[3];
+  pd->GetPoint(i, p);
+  pd->GetPoint(j, q);
+  return std::sqrt(vtkMath::Distance2BetweenPoints(p, q));
+}
+
+// Size of a skeleton: its bounding-box diagonal.
+double Diagonal(vtkPolyData* pd)
+{
+  return pd->GetLength();
+}
+
+void ExpectRefused(const char* name, vtkPolyData* a, vtkPolyData* b, const std::string& expected)
+{
+  vtkNew<vtkIsometricMorph> morph;
+  vtkNew<ErrorCapture> errors;
+  morph->AddObserver(vtkCommand::ErrorEvent, errors);
+  morph->SetInputData(0, a);
+  morph->SetTargetData(b);
+  morph->Update();
+  Expect(errors->Message.find(expected) != std::string::npos,
+    std::string(name) + ": expected an error containing '" + expected + "', got '" + errors->Message + "'");
+  Expect(morph->GetOutput()->GetNumberOfPoints() == 0, std::string(name) + ": empty output");
+}
+}
+
+int main()
+{
+  auto s0 = ReadSkeleton("skeleton-walk-0000.vtp");
+  auto s1 = ReadSkeleton("skeleton-walk-0240.vtp");
+  Expect(s0->GetNumberOfPoints() == 30 && s0->GetNumberOfLines() == 29, "the walk has 30 joints, 29 bones");
+  // Joint ids as point data, to see them pass through.
+  vtkNew<vtkIntArray> ids;
+  ids->SetName("JointId");
+  for (int i = 0; i < 30; ++i)
+  {
+    ids->InsertNextValue(100 + i);
+  }
+  s0->GetPointData()->AddArray(ids);
+
+  vtkNew<vtkIsometricMorph> morph;
+  morph->SetInputData(0, s0);
+  morph->SetTargetData(s1);
+  // The reference: the aligned target is S(1).
+  morph->UpdateTimeStep(1.0);
+  vtkNew<vtkPolyData> end;
+  end->DeepCopy(morph->GetOutput());
+
+  std::vector<std::pair<vtkIdType, vtkIdType>> bones;
+  vtkNew<vtkIdList> cell;
+  for (vtkIdType c = 0; c < s0->GetNumberOfCells(); ++c)
+  {
+    s0->GetCellPoints(c, cell);
+    bones.emplace_back(cell->GetId(0), cell->GetId(1));
+  }
+  const double size = Diagonal(s0);
+  double worstLength = 0.0;
+  for (int k = 0; k <= 10; ++k)
+  {
+    const double t = k / 10.0;
+    morph->UpdateTimeStep(t);
+    vtkPolyData* out = morph->GetOutput();
+    for (const auto& [i, j] : bones)
+    {
+      const double target = (1.0 - t) * Distance(s0, i, j) + t * Distance(end, i, j);
+      const double l = Distance(out, i, j);
+      const double rel = target > 0.0 ? std::abs(l - target) / target : std::abs(l) / size;
+      worstLength = std::max(worstLength, rel);
+    }
+  }
+  std::cout << "worst relative bone-length error over 11 frames: " << worstLength << "\n";
+  Expect(worstLength <= 1e-9, "every bone has its interpolated length to 1e-9");
+
+  morph->UpdateTimeStep(0.0);
+  double startError = 0.0;
+  for (vtkIdType i = 0; i < 30; ++i)
+  {
+    double p[3], q[3];
+    morph->GetOutput()->GetPoint(i, p);
+    s0->GetPoint(i, q);
+    startError = std::max(startError, std::sqrt(vtkMath::Distance2BetweenPoints(p, q)));
+  }
+  Expect(startError <= 1e-9 * size, "S(0) reproduces frame 0");
+  vtkDataArray* passed = morph->GetOutput()->GetPointData()->GetArray("JointId");
+  Expect(passed && passed->GetNumberOfTuples() == 30 && passed->GetTuple1(7) == 107,
+    "point data of the source passes through");
+
+  // S(1) is the aligned target: same shape as frame 240 (distances between all joints).
+  double shapeError = 0.0;
+  for (vtkIdType i = 0; i < 30; ++i)
+  {
+    for (vtkIdType j = i + 1; j < 30; ++j)
+    {
+      shapeError = std::max(shapeError, std::abs(Distance(end, i, j) - Distance(s1, i, j)));
+    }
+  }
+  Expect(shapeError <= 1e-9 * size, "S(1) is frame 240 rigidly moved");
+
+  // Continuity over 101 frames.
+  std::vector<double> steps;
+  vtkNew<vtkPolyData> previous;
+  for (int k = 0; k <= 100; ++k)
+  {
+    morph->UpdateTimeStep(k / 100.0);
+    if (k > 0)
+    {
+      double largest = 0.0;
+      for (vtkIdType i = 0; i < 30; ++i)
+      {
+        double p[3], q[3];
+        morph->GetOutput()->GetPoint(i, p);
+        previous->GetPoint(i, q);
+        largest = std::max(largest, std::sqrt(vtkMath::Distance2BetweenPoints(p, q)));
+      }
+      steps.push_back(largest);
+    }
+    previous->DeepCopy(morph->GetOutput());
+  }
+  double mean = 0.0, largest = 0.0;
+  for (double d : steps)
+  {
+    mean += d / steps.size();
+    largest = std::max(largest, d);
+  }
+  std::cout << "largest joint step " << largest << ", mean " << mean << "\n";
+  Expect(largest <= 3.0 * mean, "largest step at most 3 x the mean step");
+  Expect(mean > 0.0, "the skeleton moves");
+
+  // Refusals. A cycle: one more bone closing a loop.
+  vtkNew<vtkPolyData> cyclic0, cyclic1;
+  cyclic0->DeepCopy(s0);
+  cyclic1->DeepCopy(s1);
+  for (vtkPolyData* pd : { cyclic0.Get(), cyclic1.Get() })
+  {
+    const vtkIdType extra[2] = { 3, 5 };
+    pd->GetLines()->InsertNextCell(2, extra);
+  }
+  ExpectRefused("cycle", cyclic0, cyclic1, "bone 29 (joints 3, 5) closes a cycle");
+
+  vtkNew<vtkPolyData> mixed;
+  mixed->DeepCopy(s0);
+  vtkNew<vtkCellArray> tris;
+  const vtkIdType tri[3] = { 0, 1, 2 };
+  tris->InsertNextCell(3, tri);
+  mixed->SetPolys(tris);
+  ExpectRefused("lines and triangles", mixed, mixed, "mixes 1 polygons and 29 lines");
+
+  auto hand = ReadPose("hand-0.ply");
+  ExpectRefused("point counts", s0, hand, "30 points but Target (port 1, target pose) has 1515");
+  return TestResult("TestSkeletonMorph");
+}
