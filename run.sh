@@ -3,6 +3,7 @@
 #   ./run.sh demo    install what is missing, build, morph the bundled horse poses into out/demo/
 #   ./run.sh test    install what is missing, build, run every test (ctest under xvfb-run)
 #   ./run.sh bench   install what is missing, build, benchmark on ../shared/data into out/bench/
+#   ./run.sh baselines  regenerate the baseline images (look at each one before committing)
 #   ./run.sh build   install what is missing and build only
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -76,6 +77,23 @@ run_tests() {
   xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure -j 2
 }
 
+# Regenerate every baseline image from the current build. Only after looking
+# at every changed image (git diff shows which): a baseline is what the tests
+# hold the product to.
+baselines() {
+  build
+  local dir=$ROOT/Testing/Baselines tmp=$BUILD/Testing/Temporary
+  mkdir -p "$dir"
+  rm -f "$dir"/*.png "$tmp"/*.png
+  (cd "$BUILD" && xvfb-run -a -s "-screen 0 1280x1024x24" ctest -L image -E mismatch >/dev/null 2>&1 || true)
+  local n=0
+  for f in "$tmp"/*.png; do
+    case "$f" in *.diff.png | *.valid.png) continue ;; esac
+    cp "$f" "$dir/" && n=$((n + 1))
+  done
+  echo "== wrote $n baselines into $dir; look at each before committing (git diff --stat $dir)"
+}
+
 bench() {
   build
   local shared=$ROOT/../shared/data out=$ROOT/out/bench
@@ -91,6 +109,7 @@ case "${1:-}" in
   demo) demo ;;
   test) run_tests ;;
   bench) bench ;;
+  baselines) baselines ;;
   build) build ;;
-  *) sed -n '2,6p' "$0"; exit 2 ;;
+  *) sed -n '2,7p' "$0"; exit 2 ;;
 esac

@@ -19,3 +19,5 @@ endforeach ()
 
 add_subdirectory(Cxx)
 add_subdirectory(Python)
+add_subdirectory(Rendering)
+add_subdirectory(GUI)

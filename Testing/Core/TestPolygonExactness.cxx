@@ -1,33 +1,18 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Theorem 3.1 on the paper's Fig. 2 example: a triangulated 3D strip (points
-// along y = sin x at two heights, zig-zag triangles) morphed to its mirror
-// y = -sin x, its second row of points raised from height 1.5 to 2.2 and
-// stretched along x so that the poses are not isometric (Q* > 0). The dual
+// Theorem 3.1 on the paper's Fig. 2 example (test::SineStrip). The dual
 // graph is a tree, so both reconstructions must give every edge exactly its
 // interpolated length and Q/Q* = 1.
+#include "SyntheticMeshes.h"
 #include "TestHelpers.h"
 
 using namespace imorph;
 
 int main()
 {
-  const int columns = 40;
-  Points x0(3, 2 * columns), x1(3, 2 * columns);
-  for (int i = 0; i < columns; ++i)
-  {
-    const double x = 0.25 * i;
-    for (int h = 0; h < 2; ++h)
-    {
-      x0.col(2 * i + h) = Vec3(x, std::sin(x), 1.5 * h);
-      x1.col(2 * i + h) = Vec3((1.0 + 0.2 * h) * x, -std::sin(x), 2.2 * h);
-    }
-  }
-  Triangles cells;
-  for (int i = 0; i + 1 < columns; ++i)
-  {
-    cells.push_back({ 2 * i, 2 * i + 2, 2 * i + 1 });
-    cells.push_back({ 2 * i + 1, 2 * i + 2, 2 * i + 3 });
-  }
+  const test::PosePair strip = test::SineStrip();
+  const Points& x0 = strip.Source;
+  const Points& x1 = strip.Target;
+  const Triangles& cells = strip.Cells;
 
   for (Reconstruction r : { Reconstruction::LeastSquares, Reconstruction::Paper })
   {

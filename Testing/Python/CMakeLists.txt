@@ -3,3 +3,12 @@ find_program(PVPYTHON_EXECUTABLE pvpython REQUIRED)
 add_test(NAME Python.TestPluginTime
   COMMAND "${PVPYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginTime.py"
           "${ISOMETRICMORPH_PLUGIN_PATH}" "${ISOMETRICMORPH_DATA_DIR}")
+
+# The plugin rendered in pvpython against a baseline image.
+set(python_image_dir "${PROJECT_BINARY_DIR}/Testing/Temporary")
+add_test(NAME Python.TestPluginImage
+  COMMAND "${PVPYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginImage.py"
+          "${ISOMETRICMORPH_PLUGIN_PATH}" -D "${ISOMETRICMORPH_DATA_DIR}"
+          -V "${PROJECT_SOURCE_DIR}/Testing/Baselines/TestPluginImage.png"
+          -T "${python_image_dir}" --threshold 0.05)
+set_tests_properties(Python.TestPluginImage PROPERTIES LABELS image)
