@@ -175,7 +175,7 @@ bool SameOptions(const imorph::MorphOptions& a, const imorph::MorphOptions& b)
 {
   return a.Align == b.Align && a.MorphMethod == b.MorphMethod &&
     a.MorphReconstruction == b.MorphReconstruction && a.Weights == b.Weights &&
-    a.CandidateBudget == b.CandidateBudget;
+    a.CandidateBudget == b.CandidateBudget && a.Weighting == b.Weighting;
 }
 
 void AddScalarField(vtkFieldData* fd, const char* name, double value)
@@ -297,7 +297,12 @@ int vtkIsometricMorph::RequestData(vtkInformation* vtkNotUsed(request),
   // Rebuild the per-input state only when an input or a setup setting changed.
   imorph::MorphOptions options;
   options.Align = this->Alignment;
-  options.MorphMethod = this->Method == LINEAR ? imorph::Method::Linear : imorph::Method::ShapeSpace;
+  options.MorphMethod = this->Method == LINEAR ? imorph::Method::Linear
+    : this->Method == DEFORMATION_GRADIENT    ? imorph::Method::DeformationGradient
+                                              : imorph::Method::ShapeSpace;
+  options.Weighting = this->StitchingWeights == UNIFORM_WEIGHTS ? imorph::StitchWeights::Uniform
+    : this->StitchingWeights == AREA_WEIGHTS                    ? imorph::StitchWeights::Area
+                                                                : imorph::StitchWeights::Cotangent;
   options.MorphReconstruction = this->Reconstruction == PAPER ? imorph::Reconstruction::Paper
                                                               : imorph::Reconstruction::LeastSquares;
   options.Weights = this->ArcWeights == UNIFORM ? imorph::DualTree::ArcWeights::Uniform
@@ -356,9 +361,10 @@ int vtkIsometricMorph::RequestData(vtkInformation* vtkNotUsed(request),
     imorph::MorphFrame frame;
     if (in.Cells.Skeleton)
     {
-      frame.Positions = options.MorphMethod == imorph::Method::Linear
-        ? imorph::Points((1.0 - t) * in.Skeleton.Source() + t * in.Skeleton.AlignedTarget())
-        : in.Skeleton.Evaluate(t);
+      // Skeletons are exact in shape space; the baselines blend linearly.
+      frame.Positions = options.MorphMethod == imorph::Method::ShapeSpace
+        ? in.Skeleton.Evaluate(t)
+        : imorph::Points((1.0 - t) * in.Skeleton.Source() + t * in.Skeleton.AlignedTarget());
       frame.PointSpread.setZero(frame.Positions.cols());
       // Per line cell, the largest relative deviation of its bones' lengths.
       frame.CellLengthDeviation.setZero(static_cast<Eigen::Index>(in.Cells.LineBones.size()));
@@ -453,7 +459,12 @@ void vtkIsometricMorph::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MorphTime: " << this->MorphTime << "\n";
   os << indent << "NumberOfTimeSteps: " << this->NumberOfTimeSteps << "\n";
   os << indent << "Alignment: " << (this->Alignment ? "On" : "Off") << "\n";
-  os << indent << "Method: " << (this->Method == LINEAR ? "Linear" : "ShapeSpace") << "\n";
+  os << indent << "Method: "
+     << (this->Method == LINEAR ? "Linear"
+           : this->Method == DEFORMATION_GRADIENT ? "DeformationGradient"
+                                                  : "ShapeSpace")
+     << "\n";
+  os << indent << "StitchingWeights: " << this->StitchingWeights << "\n";
   os << indent << "Reconstruction: " << (this->Reconstruction == PAPER ? "Paper" : "LeastSquares")
      << "\n";
   os << indent << "ArcWeights: " << (this->ArcWeights == UNIFORM ? "Uniform" : "DihedralChange")

@@ -73,8 +73,17 @@ public:
   /// How the in-between poses are made.
   enum MethodType
   {
-    SHAPE_SPACE = 0, ///< the paper's shape space (see Reconstruction)
-    LINEAR = 1       ///< linear blend of the aligned point coordinates (baseline)
+    SHAPE_SPACE = 0,         ///< the paper's shape space (see Reconstruction)
+    LINEAR = 1,              ///< linear blend of the aligned point coordinates (baseline)
+    DEFORMATION_GRADIENT = 2 ///< Xu et al. 2005, per-triangle rotation and stretch, Poisson solve
+  };
+
+  /// Weights of the Poisson stitching of DEFORMATION_GRADIENT.
+  enum StitchingWeightType
+  {
+    UNIFORM_WEIGHTS = 0,  ///< every triangle edge alike
+    AREA_WEIGHTS = 1,     ///< each triangle's edges by its area in the source pose
+    COTANGENT_WEIGHTS = 2 ///< cotangent of the opposite angle (the Poisson energy)
   };
 
   /// How a mesh is rebuilt from an interpolated shape-space point.
@@ -128,10 +137,20 @@ public:
   /**
    * Morph method. Default SHAPE_SPACE.
    */
-  vtkSetClampMacro(Method, int, SHAPE_SPACE, LINEAR);
+  vtkSetClampMacro(Method, int, SHAPE_SPACE, DEFORMATION_GRADIENT);
   vtkGetMacro(Method, int);
   void SetMethodToShapeSpace() { this->SetMethod(SHAPE_SPACE); }
   void SetMethodToLinear() { this->SetMethod(LINEAR); }
+  void SetMethodToDeformationGradient() { this->SetMethod(DEFORMATION_GRADIENT); }
+  ///@}
+
+  ///@{
+  /**
+   * DEFORMATION_GRADIENT only: weights of the least-squares (Poisson) solve.
+   * Default COTANGENT_WEIGHTS.
+   */
+  vtkSetClampMacro(StitchingWeights, int, UNIFORM_WEIGHTS, COTANGENT_WEIGHTS);
+  vtkGetMacro(StitchingWeights, int);
   ///@}
 
   ///@{
@@ -198,6 +217,7 @@ protected:
   int ArcWeights = DIHEDRAL_CHANGE;
   vtkIdType CandidateBudget = vtkIdType(1) << 22;
   vtkIdType RootPoint = -1;
+  int StitchingWeights = COTANGENT_WEIGHTS;
   int OutputPointsPrecision = DEFAULT_PRECISION;
 
 private:

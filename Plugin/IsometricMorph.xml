@@ -52,12 +52,33 @@
         <EnumerationDomain name="enum">
           <Entry value="0" text="ShapeSpace"/>
           <Entry value="1" text="Linear"/>
+          <Entry value="2" text="DeformationGradient"/>
         </EnumerationDomain>
         <Documentation>
           ShapeSpace: the paper's shape-space morph (see Reconstruction).
           Linear: the linear blend of the aligned point coordinates, for
           comparison (what the Temporal Interpolator does; it shrinks parts
-          that rotate).
+          that rotate). DeformationGradient: Xu et al. 2005, each triangle's
+          rotation interpolated from the identity and its stretch linearly,
+          the points by one least-squares (Poisson) solve; rotations near
+          180 degrees are unwrapped so neighbours turn the same way.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="StitchingWeights" command="SetStitchingWeights"
+                         number_of_elements="1" default_values="2">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Uniform"/>
+          <Entry value="1" text="Area"/>
+          <Entry value="2" text="Cotangent"/>
+        </EnumerationDomain>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="Method" value="2"/>
+        </Hints>
+        <Documentation>
+          DeformationGradient only: how each triangle's edges weigh in the
+          Poisson solve. Cotangent (default) is the Poisson energy itself and
+          gives the smallest worst-case errors; Area and Uniform are simpler.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Reconstruction" command="SetReconstruction"
@@ -170,6 +191,7 @@
       <PropertyGroup label="Morph">
         <Property name="Method"/>
         <Property name="Reconstruction"/>
+        <Property name="StitchingWeights"/>
         <Property name="Alignment"/>
         <Property name="MorphTime"/>
         <Property name="NumberOfTimeSteps"/>

@@ -2,6 +2,7 @@ set(ISOMETRICMORPH_DATA_DIR "${PROJECT_SOURCE_DIR}/Data")
 
 # Core tests: plain C++, no VTK, no display.
 set(core_tests
+  TestDeformationGradient
   TestEndpoints
   TestPaperCandidatesFaithful
   TestPolygonExactness

@@ -3,6 +3,7 @@
 # without VTK.
 add_library(IsometricMorphCore OBJECT
   CandidateSet.cxx
+  DeformationGradient.cxx
   DualTree.cxx
   IsometricMorphCore.cxx
   LeastSquaresReconstruction.cxx

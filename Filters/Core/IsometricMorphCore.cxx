@@ -63,6 +63,10 @@ void IsometricMorphCore::Setup(const Points& source, const Points& target, const
     this->Stitching = std::make_unique<LeastSquaresStitching>(this->Topo, this->Anchored);
   }
   this->Paper = PaperReconstruction(options.CandidateBudget);
+  if (options.MorphMethod == Method::DeformationGradient)
+  {
+    this->Gradient.Setup(this->Topo, this->X0, this->X1, options.Weighting);
+  }
   Report(progress, 1.0);
   this->Ready = true;
 }
@@ -79,10 +83,24 @@ MorphFrame IsometricMorphCore::Evaluate(double t, const ProgressCallback& progre
   // follow the linear blend of the aligned poses.
   frame.Positions = (1.0 - t) * this->X0 + t * this->X1;
   frame.PointSpread.setZero(n);
-  const ShapeSpacePoint s = this->Seg.Interpolate(t);
+  // The other methods need only the interpolated lengths (for the deviation
+  // array), not the SLERP of every normal.
+  ShapeSpacePoint s;
+  if (this->Opts.MorphMethod == Method::ShapeSpace)
+  {
+    s = this->Seg.Interpolate(t);
+  }
+  else
+  {
+    s.Lengths = (1.0 - t) * this->Seg.Start().Lengths + t * this->Seg.End().Lengths;
+  }
   Report(progress, 0.3);
 
-  if (this->Opts.MorphMethod == Method::ShapeSpace)
+  if (this->Opts.MorphMethod == Method::DeformationGradient)
+  {
+    this->Gradient.Evaluate(this->Topo, t, frame.Positions);
+  }
+  else if (this->Opts.MorphMethod == Method::ShapeSpace)
   {
     if (this->Opts.MorphReconstruction == Reconstruction::LeastSquares)
     {

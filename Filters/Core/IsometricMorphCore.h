@@ -6,6 +6,7 @@
 #ifndef imorph_IsometricMorphCore_h
 #define imorph_IsometricMorphCore_h
 
+#include "DeformationGradient.h"
 #include "LeastSquaresReconstruction.h"
 #include "PaperReconstruction.h"
 #include "RigidAlignment.h"
@@ -17,8 +18,9 @@ namespace imorph
 {
 enum class Method
 {
-  ShapeSpace, ///< the paper's shape space with a chosen reconstruction
-  Linear      ///< linear blend of the aligned point coordinates (baseline)
+  ShapeSpace,          ///< the paper's shape space with a chosen reconstruction
+  Linear,              ///< linear blend of the aligned point coordinates (baseline)
+  DeformationGradient  ///< Xu et al. 2005: per-triangle R(t) S(t), Poisson solve
 };
 
 enum class Reconstruction
@@ -36,6 +38,8 @@ struct MorphOptions
   /// `Paper`: weighted candidate representatives stored in all (32 bytes each)
   /// before nearby candidates are merged; see PaperReconstruction.
   size_t CandidateBudget = PaperReconstruction::DefaultBudget;
+  /// `DeformationGradient`: weights of the Poisson stitching.
+  StitchWeights Weighting = StitchWeights::Cotangent;
 };
 
 struct MorphFrame
@@ -85,6 +89,7 @@ private:
   std::vector<bool> Anchored;
   PaperReconstruction Paper;
   TriangleSoup Soup;
+  DeformationGradientMorph Gradient;
 };
 }
 

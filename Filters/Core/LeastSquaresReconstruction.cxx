@@ -50,7 +50,9 @@ std::vector<bool> ChooseAnchors(const MeshTopology& topo, const DualTree& tree)
   return anchored;
 }
 
-LeastSquaresStitching::LeastSquaresStitching(const MeshTopology& topo, const std::vector<bool>& anchored)
+LeastSquaresStitching::LeastSquaresStitching(
+  const MeshTopology& topo, const std::vector<bool>& anchored, const std::vector<double>& weights)
+  : Weights(weights)
 {
   const int n = topo.NumberOfPoints;
   this->FreeIndex.assign(n, -1);
@@ -72,25 +74,27 @@ LeastSquaresStitching::LeastSquaresStitching(const MeshTopology& topo, const std
   // two triangles weighs twice: the Laplacian of the edge multigraph.
   std::vector<Eigen::Triplet<double>> ff, fa;
   ff.reserve(12 * topo.Cells.size());
-  for (const Triangle& c : topo.Cells)
+  for (size_t g = 0; g < topo.Cells.size(); ++g)
   {
+    const Triangle& c = topo.Cells[g];
     for (int k = 0; k < 3; ++k)
     {
       const int i = c[k], j = c[(k + 1) % 3];
+      const double w = this->Weights.empty() ? 1.0 : this->Weights[3 * g + k];
       for (const auto& [p, q] : { std::pair<int, int>(i, j), std::pair<int, int>(j, i) })
       {
         if (this->FreeIndex[p] < 0)
         {
           continue;
         }
-        ff.emplace_back(this->FreeIndex[p], this->FreeIndex[p], 1.0);
+        ff.emplace_back(this->FreeIndex[p], this->FreeIndex[p], w);
         if (this->FreeIndex[q] >= 0)
         {
-          ff.emplace_back(this->FreeIndex[p], this->FreeIndex[q], -1.0);
+          ff.emplace_back(this->FreeIndex[p], this->FreeIndex[q], -w);
         }
         else
         {
-          fa.emplace_back(this->FreeIndex[p], anchorIndex[q], -1.0);
+          fa.emplace_back(this->FreeIndex[p], anchorIndex[q], -w);
         }
       }
     }
@@ -108,12 +112,26 @@ LeastSquaresStitching::LeastSquaresStitching(const MeshTopology& topo, const std
 
 void LeastSquaresStitching::Stitch(const MeshTopology& topo, const TriangleSoup& soup, Points& x) const
 {
+  const int m = static_cast<int>(topo.Cells.size());
+  Points edges(3, 3 * m);
+  for (int g = 0; g < m; ++g)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      edges.col(3 * g + k) = soup.Copies.col(3 * g + (k + 1) % 3) - soup.Copies.col(3 * g + k);
+    }
+  }
+  this->StitchEdges(topo, edges, x);
+}
+
+void LeastSquaresStitching::StitchEdges(const MeshTopology& topo, const Points& edges, Points& x) const
+{
   const auto nf = static_cast<Eigen::Index>(this->FreePoints.size());
   if (nf == 0)
   {
     return;
   }
-  // Right-hand side: the divergence of the soup's edge vectors.
+  // Right-hand side: the (weighted) divergence of the wanted edge vectors.
   Eigen::MatrixX3d rhs = Eigen::MatrixX3d::Zero(nf, 3);
   const int m = static_cast<int>(topo.Cells.size());
   for (int g = 0; g < m; ++g)
@@ -122,7 +140,8 @@ void LeastSquaresStitching::Stitch(const MeshTopology& topo, const TriangleSoup&
     for (int k = 0; k < 3; ++k)
     {
       const int kn = (k + 1) % 3;
-      const Vec3 e = soup.Copies.col(3 * g + kn) - soup.Copies.col(3 * g + k);
+      const double w = this->Weights.empty() ? 1.0 : this->Weights[3 * g + k];
+      const Vec3 e = w * edges.col(3 * g + k);
       if (this->FreeIndex[c[kn]] >= 0)
       {
         rhs.row(this->FreeIndex[c[kn]]) += e.transpose();

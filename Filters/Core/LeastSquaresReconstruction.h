@@ -19,13 +19,20 @@ namespace imorph
 class LeastSquaresStitching
 {
 public:
-  /// anchors[v] >= 0 marks point v as anchored (its position is given per
+  /// anchored[v] marks point v as anchored (its position is given per
   /// frame); every connected piece of the vertex graph must hold one.
-  LeastSquaresStitching(const MeshTopology& topo, const std::vector<bool>& anchored);
+  /// `weights` (3 per triangle, edge k of triangle g at 3g + k; empty for
+  /// all 1) weigh each triangle's edge terms.
+  LeastSquaresStitching(const MeshTopology& topo, const std::vector<bool>& anchored,
+    const std::vector<double>& weights = {});
 
   /// Stitches the soup. `x` holds the anchored positions on entry and all
   /// positions on exit.
   void Stitch(const MeshTopology& topo, const TriangleSoup& soup, Points& x) const;
+
+  /// The general solve: column 3g + k of `edges` is the wanted vector of
+  /// edge k (from point k to point k + 1) of triangle g.
+  void StitchEdges(const MeshTopology& topo, const Points& edges, Points& x) const;
 
   /// Per point, the RMS distance of its triangle copies to its stitched position.
   static Eigen::VectorXd CopySpread(const MeshTopology& topo, const TriangleSoup& soup, const Points& x);
@@ -35,6 +42,7 @@ private:
   std::vector<int> FreePoints;
   Eigen::SparseMatrix<double> FreeAnchored; // L restricted to free rows, anchored columns
   std::vector<int> AnchoredPoints;
+  std::vector<double> Weights;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> Solver;
 };
 

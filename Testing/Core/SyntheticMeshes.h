@@ -43,6 +43,39 @@ inline PosePair SineStrip(int columns = 40)
   }
   return p;
 }
+
+/// A closed tube (rings of points around the z axis, joined by triangles,
+/// closed around its circumference) and the same tube with its far end
+/// twisted by `twist` radians relative to the near end, the twist growing
+/// linearly along the tube.
+inline PosePair TwistedTube(double twist, int rings = 41, int around = 24, double length = 4.0)
+{
+  PosePair p;
+  p.Source.resize(3, rings * around);
+  p.Target.resize(3, rings * around);
+  for (int r = 0; r < rings; ++r)
+  {
+    const double z = length * r / (rings - 1);
+    const double turn = twist * r / (rings - 1);
+    for (int k = 0; k < around; ++k)
+    {
+      const double a = 2.0 * M_PI * k / around;
+      p.Source.col(r * around + k) = Vec3(0.5 * std::cos(a), 0.5 * std::sin(a), z);
+      p.Target.col(r * around + k) = Vec3(0.5 * std::cos(a + turn), 0.5 * std::sin(a + turn), z);
+    }
+  }
+  for (int r = 0; r + 1 < rings; ++r)
+  {
+    for (int k = 0; k < around; ++k)
+    {
+      const int a = r * around + k, b = r * around + (k + 1) % around;
+      const int c = a + around, d = b + around;
+      p.Cells.push_back({ a, b, d });
+      p.Cells.push_back({ a, d, c });
+    }
+  }
+  return p;
+}
 }
 }
 

@@ -1,0 +1,238 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "DeformationGradient.h"
+
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+
+#include <algorithm>
+#include <deque>
+#include <numeric>
+
+namespace imorph
+{
+namespace
+{
+// Edge frame of a triangle with Sumner and Popovic's virtual fourth vertex:
+// the normal scaled by 1/sqrt(|n|) so that it scales like the edges.
+bool EdgeFrame(const Points& x, const Triangle& c, Eigen::Matrix3d& frame)
+{
+  const Vec3 e1 = x.col(c[1]) - x.col(c[0]);
+  const Vec3 e2 = x.col(c[2]) - x.col(c[0]);
+  const Vec3 n = e1.cross(e2);
+  const double len = n.norm();
+  if (!(len > 0.0))
+  {
+    return false;
+  }
+  frame.col(0) = e1;
+  frame.col(1) = e2;
+  frame.col(2) = n / std::sqrt(len);
+  return true;
+}
+
+int FindRoot(std::vector<int>& parent, int v)
+{
+  while (parent[v] != v)
+  {
+    parent[v] = parent[parent[v]];
+    v = parent[v];
+  }
+  return v;
+}
+}
+
+std::vector<double> StitchingWeights(const MeshTopology& topo, const Points& x0, StitchWeights kind)
+{
+  const size_t m = topo.Cells.size();
+  std::vector<double> w(3 * m, 1.0);
+  if (kind == StitchWeights::Uniform)
+  {
+    return w;
+  }
+  for (size_t g = 0; g < m; ++g)
+  {
+    const Triangle& c = topo.Cells[g];
+    const double area = 0.5 * (x0.col(c[1]) - x0.col(c[0])).cross(x0.col(c[2]) - x0.col(c[0])).norm();
+    for (int k = 0; k < 3; ++k)
+    {
+      if (kind == StitchWeights::Area)
+      {
+        w[3 * g + k] = area;
+      }
+      else
+      {
+        // Edge k joins points k and k + 1; the angle opposite is at k + 2.
+        const Vec3 a = x0.col(c[k]) - x0.col(c[(k + 2) % 3]);
+        const Vec3 b = x0.col(c[(k + 1) % 3]) - x0.col(c[(k + 2) % 3]);
+        const double s = a.cross(b).norm();
+        w[3 * g + k] = s > 0.0 ? 0.5 * a.dot(b) / s : 0.0;
+      }
+    }
+  }
+  // Normalise to a mean weight of 1, and keep every weight positive so the
+  // system stays positive definite (obtuse angles give negative cotangents).
+  const double mean = std::accumulate(w.begin(), w.end(), 0.0) / std::max<size_t>(1, w.size());
+  const double scale = mean > 0.0 ? 1.0 / mean : 1.0;
+  for (double& v : w)
+  {
+    v = std::max(v * scale, 1e-3);
+  }
+  return w;
+}
+
+void DeformationGradientMorph::Setup(
+  const MeshTopology& topo, const Points& x0, const Points& x1, StitchWeights weights, bool unwrap)
+{
+  this->X0 = x0;
+  this->X1 = x1;
+  const int m = static_cast<int>(topo.Cells.size());
+  const int n = topo.NumberOfPoints;
+  this->Omega.setZero(3, m);
+  this->Stretch.assign(m, Eigen::Matrix3d::Identity());
+  Eigen::VectorXd angle = Eigen::VectorXd::Zero(m);
+  for (int g = 0; g < m; ++g)
+  {
+    Eigen::Matrix3d f0, f1;
+    if (!EdgeFrame(x0, topo.Cells[g], f0) || !EdgeFrame(x1, topo.Cells[g], f1))
+    {
+      continue; // a degenerate triangle keeps J = I
+    }
+    const Eigen::Matrix3d j = f1 * f0.inverse();
+    Eigen::JacobiSVD<Eigen::Matrix3d> svd(j, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
+    if ((svd.matrixU() * svd.matrixV().transpose()).determinant() < 0.0)
+    {
+      d(2, 2) = -1.0;
+    }
+    const Eigen::Matrix3d r = svd.matrixU() * d * svd.matrixV().transpose();
+    this->Stretch[g] = svd.matrixV() * d * svd.singularValues().asDiagonal() * svd.matrixV().transpose();
+    const Eigen::AngleAxisd aa(r);
+    angle[g] = aa.angle();
+    this->Omega.col(g) = aa.angle() * aa.axis();
+  }
+
+  // Unwrap rotations near pi: breadth first over the dual graph from each
+  // component's least-rotated triangle, a triangle turning by more than
+  // UnwrapAngle takes whichever of theta a and (theta - 2 pi) a is closer to
+  // its parent's choice, so neighbours go round pi the same way.
+  std::vector<std::vector<int>> neighbours(m);
+  for (const DualArc& arc : topo.Arcs)
+  {
+    neighbours[arc.TriangleA].push_back(arc.TriangleB);
+    neighbours[arc.TriangleB].push_back(arc.TriangleA);
+  }
+  std::vector<int> order(m);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return angle[a] < angle[b]; });
+  std::vector<bool> seen(m, false);
+  std::deque<int> queue;
+  for (int start : order)
+  {
+    if (seen[start])
+    {
+      continue;
+    }
+    seen[start] = true;
+    queue.assign(1, start);
+    while (!queue.empty())
+    {
+      const int f = queue.front();
+      queue.pop_front();
+      for (int g : neighbours[f])
+      {
+        if (seen[g])
+        {
+          continue;
+        }
+        seen[g] = true;
+        if (unwrap && angle[g] > UnwrapAngle)
+        {
+          const Vec3 w = this->Omega.col(g);
+          const Vec3 other = w - 2.0 * M_PI * w / angle[g];
+          if ((other - this->Omega.col(f)).squaredNorm() < (w - this->Omega.col(f)).squaredNorm())
+          {
+            this->Omega.col(g) = other;
+          }
+        }
+        queue.push_back(g);
+      }
+    }
+  }
+
+  // Pieces of the vertex graph: one pinned point each, centroids on their
+  // linear path.
+  std::vector<int> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  for (const auto& e : topo.Edges)
+  {
+    parent[FindRoot(parent, e[0])] = FindRoot(parent, e[1]);
+  }
+  this->Piece.assign(n, -1);
+  this->Pinned.clear();
+  std::vector<int> pieceOfRoot(n, -1);
+  for (int v = 0; v < n; ++v)
+  {
+    const int r = FindRoot(parent, v);
+    if (pieceOfRoot[r] < 0)
+    {
+      pieceOfRoot[r] = static_cast<int>(this->Pinned.size());
+      this->Pinned.push_back(v);
+    }
+    this->Piece[v] = pieceOfRoot[r];
+  }
+  const int np = static_cast<int>(this->Pinned.size());
+  this->Centroid0.setZero(3, np);
+  this->Centroid1.setZero(3, np);
+  this->PieceSize.setZero(np);
+  for (int v = 0; v < n; ++v)
+  {
+    this->Centroid0.col(this->Piece[v]) += x0.col(v);
+    this->Centroid1.col(this->Piece[v]) += x1.col(v);
+    this->PieceSize[this->Piece[v]] += 1.0;
+  }
+  for (int p = 0; p < np; ++p)
+  {
+    this->Centroid0.col(p) /= this->PieceSize[p];
+    this->Centroid1.col(p) /= this->PieceSize[p];
+  }
+  std::vector<bool> anchored(n, false);
+  for (int v : this->Pinned)
+  {
+    anchored[v] = true;
+  }
+  this->Stitching = std::make_unique<LeastSquaresStitching>(topo, anchored, StitchingWeights(topo, x0, weights));
+}
+
+void DeformationGradientMorph::Evaluate(const MeshTopology& topo, double t, Points& x) const
+{
+  const int m = static_cast<int>(topo.Cells.size());
+  Points edges(3, 3 * m);
+  for (int g = 0; g < m; ++g)
+  {
+    const Vec3 w = this->Omega.col(g);
+    const double angle = w.norm();
+    const Eigen::Matrix3d r = angle > 0.0
+      ? Eigen::AngleAxisd(t * angle, w / angle).toRotationMatrix()
+      : Eigen::Matrix3d::Identity();
+    const Eigen::Matrix3d target =
+      r * ((1.0 - t) * Eigen::Matrix3d::Identity() + t * this->Stretch[g]);
+    const Triangle& c = topo.Cells[g];
+    for (int k = 0; k < 3; ++k)
+    {
+      edges.col(3 * g + k) = target * (this->X0.col(c[(k + 1) % 3]) - this->X0.col(c[k]));
+    }
+  }
+  x = (1.0 - t) * this->X0 + t * this->X1; // pinned points start on their linear path
+  this->Stitching->StitchEdges(topo, edges, x);
+  // Move each piece so its centroid follows the linear path.
+  Points shift = -((1.0 - t) * this->Centroid0 + t * this->Centroid1);
+  for (Eigen::Index v = 0; v < x.cols(); ++v)
+  {
+    shift.col(this->Piece[v]) += x.col(v) / this->PieceSize[this->Piece[v]];
+  }
+  for (Eigen::Index v = 0; v < x.cols(); ++v)
+  {
+    x.col(v) -= shift.col(this->Piece[v]);
+  }
+}
+}

@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The classical rival (Xu et al. 2005, "Poisson shape interpolation"): per
+// triangle the deformation gradient J = V1 V0^-1 (a virtual fourth vertex
+// along the normal), its polar decomposition J = R S, R(t) by SLERP from the
+// identity (the angle scaled along the axis), S(t) linearly, and the points
+// by one sparse least-squares (Poisson) solve whose matrix depends only on
+// the connectivity and S0: factorised once, one back-substitution per frame.
+#ifndef imorph_DeformationGradient_h
+#define imorph_DeformationGradient_h
+
+#include "LeastSquaresReconstruction.h"
+
+#include <memory>
+
+namespace imorph
+{
+enum class StitchWeights
+{
+  Uniform,  ///< every triangle edge alike
+  Area,     ///< each triangle's edges weighted by its area in S0
+  Cotangent ///< the Poisson (Dirichlet) energy: cotangent of the opposite angle in S0
+};
+
+/// Per-(triangle, edge) weights for the least-squares stitching, 3 per triangle.
+std::vector<double> StitchingWeights(const MeshTopology& topo, const Points& x0, StitchWeights kind);
+
+class DeformationGradientMorph
+{
+public:
+  /// Rotation angles above this (150 degrees) are where neighbours can turn
+  /// round pi in opposite directions; only those are unwrapped.
+  static constexpr double UnwrapAngle = 150.0 * M_PI / 180.0;
+
+  /// `unwrap` false keeps every rotation on its shortest arc (for comparison).
+  void Setup(const MeshTopology& topo, const Points& x0, const Points& x1, StitchWeights weights,
+    bool unwrap = true);
+
+  /// S(t) into x (resized).
+  void Evaluate(const MeshTopology& topo, double t, Points& x) const;
+
+  /// Rotation vector (axis times angle, after unwrapping) of each triangle.
+  const Points& RotationVectors() const { return this->Omega; }
+
+private:
+  Points X0, X1;
+  Points Omega;                          // 3 x m
+  std::vector<Eigen::Matrix3d> Stretch;  // S per triangle
+  std::unique_ptr<LeastSquaresStitching> Stitching;
+  std::vector<int> Piece;                // vertex-graph component of each point
+  Points Centroid0, Centroid1;           // per piece
+  Eigen::VectorXd PieceSize;
+  std::vector<int> Pinned;               // one point per piece
+};
+}
+
+#endif
