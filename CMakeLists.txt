@@ -10,6 +10,9 @@ endif ()
 # A static plugin cannot be loaded by ParaView.
 option(BUILD_SHARED_LIBS "Build shared libraries (required for a loadable plugin)" ON)
 option(BUILD_TESTING "Build the tests" ON)
+if (BUILD_TESTING)
+  enable_testing()
+endif ()
 
 include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
@@ -75,6 +78,5 @@ add_subdirectory(Examples)
 add_subdirectory(Benchmarks)
 
 if (BUILD_TESTING)
-  enable_testing()
   add_subdirectory(Testing)
 endif ()

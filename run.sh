@@ -14,16 +14,16 @@ JOBS=$(nproc)
 # Debian 12 packages: ParaView 5.11 and its development files, the dev
 # packages its CMake configuration looks for (Qt5 and VTK's third-party
 # libraries; each one was found missing by configuring against a bare
-# paraview-dev), Eigen and the Boost Graph Library for the core, and Xvfb for
+# paraview-dev), Eigen, the Boost Graph Library and CHOLMOD for the core, and Xvfb for
 # rendering without a display.
 PACKAGES=(
   cmake ninja-build g++ pkg-config
   paraview paraview-dev python3-paraview
-  libeigen3-dev libboost-graph-dev
+  libeigen3-dev libboost-graph-dev libsuitesparse-dev
   qtbase5-dev qttools5-dev libqt5svg5-dev qtxmlpatterns5-dev-tools libqt5x11extras5-dev libqt5opengl5-dev
   libutfcpp-dev libhdf5-dev libogg-dev libtheora-dev libswscale-dev libgl2ps-dev libnetcdf-dev
   libgdal-dev libopenmpi-dev libglew-dev libdouble-conversion-dev
-  xvfb xauth
+  xvfb xauth python3-matplotlib
 )
 
 setup() {
@@ -96,13 +96,10 @@ baselines() {
 
 bench() {
   build
-  local shared=$ROOT/../shared/data out=$ROOT/out/bench
-  mkdir -p "$out"
-  "$BUILD/bin/MorphBenchmark" --frames 20 --csv "$out/methods.csv" \
-    horse "$shared/horse/horse-gallop-0001.ply" "$shared/horse/horse-gallop-0020.ply" \
-    elephant "$shared/elephant/elephant-pose-reference.ply" "$shared/elephant/elephant-pose-2.ply" \
-    cactus "$shared/cactus/cactus-0.ply" "$shared/cactus/cactus-18.ply" \
-    hand "$shared/hand/hand-0.ply" "$shared/hand/hand-20.ply" | tee "$out/methods.txt"
+  # One process per mesh and method; the report and plots are regenerated in
+  # Documentation/benchmark from the CSV the runs write.
+  /usr/bin/python3 Benchmarks/benchmark.py --build "$BUILD" --shared "$ROOT/../shared/data" \
+    --out "$ROOT/out/bench" --report "$ROOT/Documentation/benchmark"
 }
 
 case "${1:-}" in

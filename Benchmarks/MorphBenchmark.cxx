@@ -1,21 +1,25 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Measures the morph as users get it (vtkIsometricMorph in a VTK pipeline):
-// setup time, time per frame (median over frames spread over t), peak
-// memory, and the metrics of SPEC.md at t = 0.25, 0.5, 0.75 plus Q/Q* over
-// 11 frames, for each pose pair and method. Prints a table and writes CSV.
+// Measures one method on one pose pair as users get it (vtkIsometricMorph in
+// a VTK pipeline), in a process of its own so that its peak memory is its
+// own: setup time, time per frame (median over frames spread over t), peak
+// memory, the metrics of SPEC.md at t = 0.25, 0.5, 0.75 and Q/Q* over 11
+// frames; and, for scale, the bare vtkPolyDataNormals pass on the same mesh
+// with the same vtkSMPTools backend. Prints one line and appends a CSV row.
 //
-//   MorphBenchmark [--csv file] [--methods Linear,LeastSquares,Paper]
-//                  [--frames 20] name source.ply target.ply [name source target ...]
+//   MorphBenchmark --mesh NAME SOURCE.ply TARGET.ply --method METHOD
+//                  [--frames 20] [--solver cholmod|ldlt] [--csv FILE]
+// METHOD: Linear, LeastSquares, Paper (ShapeSpace reconstructions), DeformationGradient.
 #include "IsometricMorphCore.h"
 #include "MorphMetrics.h"
 #include "vtkIsometricMorph.h"
 
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
+#include "vtkIdList.h"
 #include "vtkNew.h"
 #include "vtkPLYReader.h"
-#include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkPolyDataNormals.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 
@@ -24,9 +28,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -34,9 +38,15 @@ namespace
 {
 using Clock = std::chrono::steady_clock;
 
-double Seconds(Clock::time_point a, Clock::time_point b)
+double Seconds(Clock::time_point a)
 {
-  return std::chrono::duration<double>(b - a).count();
+  return std::chrono::duration<double>(Clock::now() - a).count();
+}
+
+double Median(std::vector<double> v)
+{
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
 }
 
 double PeakMegabytes()
@@ -59,6 +69,7 @@ imorph::Points ToPoints(vtkPolyData* pd)
 imorph::Triangles ToTriangles(vtkPolyData* pd)
 {
   imorph::Triangles cells;
+  cells.reserve(pd->GetNumberOfCells());
   vtkNew<vtkIdList> ids;
   for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
   {
@@ -78,183 +89,175 @@ vtkSmartPointer<vtkPolyData> Read(const std::string& file)
   return pd;
 }
 
-struct Row
+double Field(vtkPolyData* pd, const char* name)
 {
-  std::string Mesh, Method;
-  long long Triangles = 0;
-  // PeakMB: peak resident memory of the whole process so far.
-  double Setup = 0, Frame = 0, PeakMB = 0, Q = 0, Endpoint = 0;
-  imorph::FrameMetrics At[3];
-  double MaxCandidates = 0, TotalCandidates = 0;
-};
+  vtkDataArray* a = pd->GetFieldData()->GetArray(name);
+  return a ? a->GetTuple1(0) : 0.0;
+}
 }
 
 int main(int argc, char* argv[])
 {
-  std::string csv;
-  std::vector<std::string> methods = { "Linear", "LeastSquares", "Paper" };
+  std::string mesh, sourceFile, targetFile, method = "LeastSquares", csv, solver;
   int frames = 20;
-  std::vector<std::string> args;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
-    if (a == "--csv" && i + 1 < argc)
+    if (a == "--mesh" && i + 3 < argc)
     {
-      csv = argv[++i];
+      mesh = argv[++i];
+      sourceFile = argv[++i];
+      targetFile = argv[++i];
     }
-    else if (a == "--methods" && i + 1 < argc)
+    else if (a == "--method" && i + 1 < argc)
     {
-      methods.clear();
-      std::stringstream list(argv[++i]);
-      for (std::string m; std::getline(list, m, ',');)
-      {
-        methods.push_back(m);
-      }
+      method = argv[++i];
     }
     else if (a == "--frames" && i + 1 < argc)
     {
       frames = std::max(1, std::atoi(argv[++i]));
     }
-    else
+    else if (a == "--csv" && i + 1 < argc)
     {
-      args.push_back(a);
+      csv = argv[++i];
+    }
+    else if (a == "--solver" && i + 1 < argc)
+    {
+      solver = argv[++i];
     }
   }
-  if (args.empty() || args.size() % 3 != 0)
+  if (mesh.empty())
   {
     std::cerr << "usage: " << argv[0]
-              << " [--csv file] [--methods Linear,LeastSquares,Paper] [--frames N]"
-                 " name source.ply target.ply [...]\n";
+              << " --mesh NAME SOURCE.ply TARGET.ply --method METHOD [--frames N]"
+                 " [--solver cholmod|ldlt] [--csv FILE]\n";
     return 2;
   }
-  std::cout << "vtkSMPTools backend: " << vtkSMPTools::GetBackend() << "\n";
-
-  std::vector<Row> rows;
-  for (size_t p = 0; p < args.size(); p += 3)
+  if (!solver.empty())
   {
-    auto source = Read(args[p + 1]);
-    auto target = Read(args[p + 2]);
-    for (const std::string& method : methods)
+    // The solver is chosen per build by default; the environment overrides it
+    // so both can be measured with one build.
+    setenv("ISOMETRICMORPH_SOLVER", solver.c_str(), 1);
+  }
+
+  auto source = Read(sourceFile);
+  auto target = Read(targetFile);
+  const long long triangles = source->GetNumberOfCells();
+
+  // The yardstick: the bare normals pass every user knows.
+  std::vector<double> normalsTimes;
+  for (int k = 0; k < 5; ++k)
+  {
+    vtkNew<vtkPolyDataNormals> normals;
+    normals->SetInputData(source);
+    normals->SplittingOff();
+    normals->ConsistencyOff();
+    const auto t0 = Clock::now();
+    normals->Update();
+    normalsTimes.push_back(Seconds(t0));
+  }
+  const double normalsPass = Median(normalsTimes);
+
+  vtkNew<vtkIsometricMorph> morph;
+  morph->SetInputData(0, source);
+  morph->SetTargetData(target);
+  if (method == "Linear")
+  {
+    morph->SetMethodToLinear();
+  }
+  else if (method == "Paper")
+  {
+    morph->SetReconstructionToPaper();
+  }
+  else if (method == "DeformationGradient")
+  {
+    morph->SetMethodToDeformationGradient();
+  }
+  else if (method != "LeastSquares")
+  {
+    std::cerr << "unknown method " << method << "\n";
+    return 2;
+  }
+
+  morph->UpdateTimeStep(0.5);
+  const double setup = Field(morph->GetOutput(), "SetupTime");
+  std::vector<double> times;
+  for (int k = 0; k < frames; ++k)
+  {
+    const auto t0 = Clock::now();
+    morph->UpdateTimeStep((k + 0.5) / frames);
+    times.push_back(Seconds(t0));
+  }
+  const double frame = Median(times);
+
+  // Metrics against the same alignment the filter uses.
+  const imorph::MeshTopology topo =
+    imorph::MeshTopology::Build(static_cast<int>(source->GetNumberOfPoints()), ToTriangles(source));
+  const imorph::Points x0 = ToPoints(source);
+  const imorph::Points x1 = imorph::AlignRigidly(ToPoints(target), x0).Apply(ToPoints(target));
+  imorph::FrameMetrics at[3];
+  double maxCandidates = 0.0, totalCandidates = 0.0;
+  const double ts[3] = { 0.25, 0.5, 0.75 };
+  for (int k = 0; k < 3; ++k)
+  {
+    morph->UpdateTimeStep(ts[k]);
+    at[k] = imorph::MeasureFrame(topo, x0, x1, ToPoints(morph->GetOutput()), ts[k]);
+    if (k == 1)
     {
-      Row row;
-      row.Mesh = args[p];
-      row.Method = method;
-      row.Triangles = source->GetNumberOfCells();
-      vtkNew<vtkIsometricMorph> morph;
-      morph->SetInputData(0, source);
-      morph->SetTargetData(target);
-      if (method == "Linear")
-      {
-        morph->SetMethodToLinear();
-      }
-      else if (method == "Paper")
-      {
-        morph->SetReconstructionToPaper();
-      }
-
-      // Setup (alignment, encoding, dual tree, factorisation) timed on the
-      // core with the filter's options; frames timed through the filter.
-      {
-        imorph::MorphOptions options;
-        options.MorphMethod = method == "Linear" ? imorph::Method::Linear : imorph::Method::ShapeSpace;
-        options.MorphReconstruction =
-          method == "Paper" ? imorph::Reconstruction::Paper : imorph::Reconstruction::LeastSquares;
-        const imorph::Points x0 = ToPoints(source), x1 = ToPoints(target);
-        const imorph::Triangles cells = ToTriangles(source);
-        imorph::IsometricMorphCore core;
-        const auto t0 = Clock::now();
-        core.Setup(x0, x1, cells, options);
-        row.Setup = Seconds(t0, Clock::now());
-      }
-      morph->UpdateTimeStep(0.5);
-      std::vector<double> times;
-      for (int k = 0; k < frames; ++k)
-      {
-        const auto a = Clock::now();
-        morph->UpdateTimeStep((k + 0.5) / frames);
-        times.push_back(Seconds(a, Clock::now()));
-      }
-      std::nth_element(times.begin(), times.begin() + times.size() / 2, times.end());
-      row.Frame = times[times.size() / 2];
-
-      // Metrics, against the same alignment the filter used.
-      imorph::IsometricMorphCore reference;
-      imorph::MorphOptions options;
-      options.MorphMethod = imorph::Method::Linear;
-      reference.Setup(ToPoints(source), ToPoints(target), ToTriangles(source), options);
-      const imorph::MeshTopology& topo = reference.Topology();
-      const double ts[3] = { 0.25, 0.5, 0.75 };
-      for (int k = 0; k < 3; ++k)
-      {
-        morph->UpdateTimeStep(ts[k]);
-        row.At[k] = imorph::MeasureFrame(
-          topo, reference.Source(), reference.AlignedTarget(), ToPoints(morph->GetOutput()), ts[k]);
-        if (k == 1)
-        {
-          if (vtkDataArray* a = morph->GetOutput()->GetFieldData()->GetArray("MaxCandidatesPerPoint"))
-          {
-            row.MaxCandidates = a->GetTuple1(0);
-          }
-          if (vtkDataArray* a = morph->GetOutput()->GetFieldData()->GetArray("TotalCandidates"))
-          {
-            row.TotalCandidates = a->GetTuple1(0);
-          }
-        }
-      }
-      std::vector<imorph::Points> sampled;
-      for (int k = 0; k <= 10; ++k)
-      {
-        morph->UpdateTimeStep(k / 10.0);
-        sampled.push_back(ToPoints(morph->GetOutput()));
-      }
-      row.Q = imorph::IsometryRatio(topo, sampled);
-      row.Endpoint = std::max(imorph::RelativeMaxDistance(sampled.front(), reference.Source()),
-        imorph::RelativeMaxDistance(sampled.back(), reference.AlignedTarget()));
-      row.PeakMB = PeakMegabytes();
-      rows.push_back(row);
-
-      std::printf("%-10s %-13s %8lld tris  setup %8.4f s  frame %8.5f s  rms(0.5) %.5f  max(0.5) %.3f"
-                  "  Q/Q* %.3f  normal %.2f deg  area %.4f  volume %.4f  progress %.3f  end %.1e"
-                  "  peak %.0f MB",
-        row.Mesh.c_str(), row.Method.c_str(), row.Triangles, row.Setup, row.Frame,
-        row.At[1].RelativeRmsLengthError, row.At[1].MaxRelativeLengthError, row.Q,
-        row.At[1].MeanNormalAngle, row.At[1].AreaDrift, row.At[1].VolumeDrift, row.At[1].Progress,
-        row.Endpoint, row.PeakMB);
-      if (row.MaxCandidates > 0)
-      {
-        std::printf("  candidates max %.3g total %.3g", row.MaxCandidates, row.TotalCandidates);
-      }
-      std::printf("\n");
-      std::fflush(stdout);
+      maxCandidates = Field(morph->GetOutput(), "MaxCandidatesPerPoint");
+      totalCandidates = Field(morph->GetOutput(), "TotalCandidates");
     }
   }
+  std::vector<imorph::Points> sampled;
+  for (int k = 0; k <= 10; ++k)
+  {
+    morph->UpdateTimeStep(k / 10.0);
+    sampled.push_back(ToPoints(morph->GetOutput()));
+  }
+  const double q = imorph::IsometryRatio(topo, sampled);
+  const double endpoint = std::max(imorph::RelativeMaxDistance(sampled.front(), x0),
+    imorph::RelativeMaxDistance(sampled.back(), x1));
+  sampled.clear();
+  const double peak = PeakMegabytes();
+  const std::string backend = vtkSMPTools::GetBackend();
+  const char* solverUsed = method == "Linear" || method == "Paper" ? "-"
+    : (std::getenv("ISOMETRICMORPH_SOLVER") ? std::getenv("ISOMETRICMORPH_SOLVER")
+                                            : (imorph::HaveCholmod() ? "cholmod" : "ldlt"));
+
+  std::printf("%-12s %-20s %8lld tris  setup %8.4f s (%5.2f normals)  frame %9.5f s (%5.2f normals)"
+              "  rms(0.5) %.5f  Q/Q* %.3f  peak %7.0f MB (%.2f KB/tri)  [%s, %s]\n",
+    mesh.c_str(), method.c_str(), triangles, setup, setup / normalsPass, frame, frame / normalsPass,
+    at[1].RelativeRmsLengthError, q, peak, peak * 1024.0 / triangles, backend.c_str(), solverUsed);
 
   if (!csv.empty())
   {
-    std::ofstream out(csv);
-    out << "mesh,method,triangles,setup_s,frame_s,peak_MB,q_ratio,endpoint_error";
-    for (const char* t : { "0.25", "0.5", "0.75" })
+    std::ifstream probe(csv);
+    const bool fresh = !probe.good() || probe.peek() == std::ifstream::traits_type::eof();
+    probe.close();
+    std::ofstream out(csv, std::ios::app);
+    if (fresh)
     {
-      for (const char* m : { "rms_length", "max_length", "mean_normal_deg", "max_normal_deg",
-             "area_drift", "volume_drift", "progress" })
+      out << "mesh,method,triangles,backend,solver,normals_s,setup_s,frame_s,peak_MB,q_ratio,"
+             "endpoint_error";
+      for (const char* t : { "0.25", "0.5", "0.75" })
       {
-        out << "," << m << "@" << t;
+        for (const char* m : { "rms_length", "max_length", "mean_normal_deg", "max_normal_deg",
+               "area_drift", "volume_drift", "progress" })
+        {
+          out << "," << m << "@" << t;
+        }
       }
+      out << ",max_candidates,total_candidates\n";
     }
-    out << ",max_candidates,total_candidates\n";
-    for (const Row& r : rows)
+    out << mesh << "," << method << "," << triangles << "," << backend << "," << solverUsed << ","
+        << normalsPass << "," << setup << "," << frame << "," << peak << "," << q << "," << endpoint;
+    for (const imorph::FrameMetrics& m : at)
     {
-      out << r.Mesh << "," << r.Method << "," << r.Triangles << "," << r.Setup << "," << r.Frame << ","
-          << r.PeakMB << "," << r.Q << "," << r.Endpoint;
-      for (const imorph::FrameMetrics& m : r.At)
-      {
-        out << "," << m.RelativeRmsLengthError << "," << m.MaxRelativeLengthError << ","
-            << m.MeanNormalAngle << "," << m.MaxNormalAngle << "," << m.AreaDrift << ","
-            << m.VolumeDrift << "," << m.Progress;
-      }
-      out << "," << r.MaxCandidates << "," << r.TotalCandidates << "\n";
+      out << "," << m.RelativeRmsLengthError << "," << m.MaxRelativeLengthError << ","
+          << m.MeanNormalAngle << "," << m.MaxNormalAngle << "," << m.AreaDrift << ","
+          << m.VolumeDrift << "," << m.Progress;
     }
-    std::cout << "wrote " << csv << "\n";
+    out << "," << maxCandidates << "," << totalCandidates << "\n";
   }
   return 0;
 }

@@ -17,6 +17,7 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 #include <vector>
@@ -200,6 +201,7 @@ struct vtkIsometricMorph::Internals
   vtkMTimeType TargetTime = 0;
   vtkPolyData* Source = nullptr; // identity only, never dereferenced
   vtkPolyData* Target = nullptr;
+  double SetupSeconds = 0.0; // wall time of the last setup, reported as field data
 };
 
 //------------------------------------------------------------------------------
@@ -322,6 +324,7 @@ int vtkIsometricMorph::RequestData(vtkInformation* vtkNotUsed(request),
     if (stale)
     {
       in.Ready = false;
+      const auto setupStart = std::chrono::steady_clock::now();
       if (source->GetNumberOfPoints() != target->GetNumberOfPoints())
       {
         vtkErrorMacro(<< PortName(0) << " has " << source->GetNumberOfPoints() << " points but "
@@ -355,6 +358,8 @@ int vtkIsometricMorph::RequestData(vtkInformation* vtkNotUsed(request),
       in.Target = target;
       in.SourceTime = source->GetMTime();
       in.TargetTime = target->GetMTime();
+      in.SetupSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - setupStart).count();
       in.Ready = true;
     }
 
@@ -399,9 +404,17 @@ int vtkIsometricMorph::RequestData(vtkInformation* vtkNotUsed(request),
     }
     const vtkIdType n = frame.Positions.cols();
     points->SetNumberOfPoints(n);
-    for (vtkIdType i = 0; i < n; ++i)
+    // Eigen's 3 x n column-major matrix is VTK's interleaved xyz layout.
+    if (auto* d = vtkDoubleArray::SafeDownCast(points->GetData()))
     {
-      points->SetPoint(i, frame.Positions.col(i).data());
+      std::copy(frame.Positions.data(), frame.Positions.data() + 3 * n, d->GetPointer(0));
+    }
+    else
+    {
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        points->SetPoint(i, frame.Positions.col(i).data());
+      }
     }
     output->SetPoints(points);
     // Normals of the source pose are wrong for S(t): drop them.
@@ -432,6 +445,7 @@ int vtkIsometricMorph::RequestData(vtkInformation* vtkNotUsed(request),
       AddScalarField(fd, "StoredCandidates", frame.Candidates.StoredRepresentatives);
     }
     AddScalarField(fd, "ClampedPlacements", frame.ClampedPlacements);
+    AddScalarField(fd, "SetupTime", in.SetupSeconds);
     output->SetFieldData(fd);
     output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), t);
   }

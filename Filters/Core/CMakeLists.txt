@@ -20,3 +20,20 @@ target_include_directories(IsometricMorphCore PUBLIC
 target_link_libraries(IsometricMorphCore PUBLIC Eigen3::Eigen Boost::headers)
 target_compile_features(IsometricMorphCore PUBLIC cxx_std_17)
 set_target_properties(IsometricMorphCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# CHOLMOD (SuiteSparse) for the sparse Cholesky factorisation when present:
+# measured about twice as fast per back-substitution as Eigen's
+# SimplicialLDLT on large meshes (see the benchmark report).
+option(ISOMETRICMORPH_USE_CHOLMOD "Use SuiteSparse CHOLMOD for the sparse factorisation" ON)
+if (ISOMETRICMORPH_USE_CHOLMOD)
+  find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+  find_library(CHOLMOD_LIBRARY cholmod)
+  if (CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)
+    message(STATUS "IsometricMorph: using CHOLMOD (${CHOLMOD_LIBRARY})")
+    target_compile_definitions(IsometricMorphCore PUBLIC ISOMETRICMORPH_HAVE_CHOLMOD)
+    target_include_directories(IsometricMorphCore PUBLIC "${CHOLMOD_INCLUDE_DIR}")
+    target_link_libraries(IsometricMorphCore PUBLIC "${CHOLMOD_LIBRARY}")
+  else ()
+    message(STATUS "IsometricMorph: CHOLMOD not found, using Eigen's SimplicialLDLT")
+  endif ()
+endif ()

@@ -159,6 +159,21 @@ void DeformationGradientMorph::Setup(
     }
   }
 
+  this->Edge0.resize(3, 3 * m);
+  this->StretchedEdge0.resize(3, 3 * m);
+  for (int g = 0; g < m; ++g)
+  {
+    const Triangle& c = topo.Cells[g];
+    for (int k = 0; k < 3; ++k)
+    {
+      const Vec3 e = x0.col(c[(k + 1) % 3]) - x0.col(c[k]);
+      this->Edge0.col(3 * g + k) = e;
+      this->StretchedEdge0.col(3 * g + k) = this->Stretch[g] * e;
+    }
+  }
+  this->Stretch.clear();
+  this->Stretch.shrink_to_fit();
+
   // Pieces of the vertex graph: one pinned point each, centroids on their
   // linear path.
   std::vector<int> parent(n);
@@ -206,20 +221,19 @@ void DeformationGradientMorph::Setup(
 void DeformationGradientMorph::Evaluate(const MeshTopology& topo, double t, Points& x) const
 {
   const int m = static_cast<int>(topo.Cells.size());
-  Points edges(3, 3 * m);
+  Points& edges = this->EdgeBuffer;
+  edges.resize(3, 3 * m);
   for (int g = 0; g < m; ++g)
   {
+    // Rodrigues' rotation by t |w| about w / |w| of (1 - t) e + t S e.
     const Vec3 w = this->Omega.col(g);
     const double angle = w.norm();
-    const Eigen::Matrix3d r = angle > 0.0
-      ? Eigen::AngleAxisd(t * angle, w / angle).toRotationMatrix()
-      : Eigen::Matrix3d::Identity();
-    const Eigen::Matrix3d target =
-      r * ((1.0 - t) * Eigen::Matrix3d::Identity() + t * this->Stretch[g]);
-    const Triangle& c = topo.Cells[g];
+    const Vec3 axis = angle > 0.0 ? Vec3(w / angle) : Vec3::UnitZ();
+    const double c = std::cos(t * angle), s = std::sin(t * angle);
     for (int k = 0; k < 3; ++k)
     {
-      edges.col(3 * g + k) = target * (this->X0.col(c[(k + 1) % 3]) - this->X0.col(c[k]));
+      const Vec3 v = (1.0 - t) * this->Edge0.col(3 * g + k) + t * this->StretchedEdge0.col(3 * g + k);
+      edges.col(3 * g + k) = c * v + s * axis.cross(v) + (1.0 - c) * axis.dot(v) * axis;
     }
   }
   x = (1.0 - t) * this->X0 + t * this->X1; // pinned points start on their linear path

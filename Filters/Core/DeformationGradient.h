@@ -44,7 +44,11 @@ public:
 private:
   Points X0, X1;
   Points Omega;                          // 3 x m
-  std::vector<Eigen::Matrix3d> Stretch;  // S per triangle
+  std::vector<Eigen::Matrix3d> Stretch;  // S per triangle (setup only)
+  // Per half-edge (column 3g + k): edge k of triangle g in S0, and S times it,
+  // so a frame is (1 - t) e + t S e rotated by R(t): no matrix per triangle.
+  Points Edge0, StretchedEdge0;
+  mutable Points EdgeBuffer;
   std::unique_ptr<LeastSquaresStitching> Stitching;
   std::vector<int> Piece;                // vertex-graph component of each point
   Points Centroid0, Centroid1;           // per piece

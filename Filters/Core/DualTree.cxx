@@ -3,12 +3,13 @@
 
 #include "ShapeSpaceEncoding.h"
 
-#include <boost/graph/adjacency_list.hpp>
-#include <boost/graph/kruskal_min_spanning_tree.hpp>
+#include <boost/pending/disjoint_sets.hpp>
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 
 namespace imorph
 {
@@ -46,26 +47,35 @@ DualTree DualTree::Build(
     }
   }
 
-  using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS,
-    boost::no_property, boost::property<boost::edge_weight_t, double, boost::property<boost::edge_index_t, int>>>;
-  using Edge = boost::graph_traits<Graph>::edge_descriptor;
-  Graph graph(m);
-  for (size_t a = 0; a < na; ++a)
+  // Kruskal's algorithm on the arcs sorted by weight (ties by arc index, so
+  // the tree is deterministic), with the Boost Graph Library's disjoint sets.
+  // Sorting once and streaming is several times faster than a priority
+  // queue over half a million arcs.
+  std::vector<int> byWeight(na);
+  std::iota(byWeight.begin(), byWeight.end(), 0);
+  std::sort(byWeight.begin(), byWeight.end(),
+    [&](int a, int b) { return w[a] < w[b] || (w[a] == w[b] && a < b); });
+  boost::disjoint_sets_with_storage<> components(static_cast<size_t>(m));
+  std::vector<std::pair<int, int>> treeArcs;
+  treeArcs.reserve(m);
+  for (int a : byWeight)
   {
-    boost::add_edge(topo.Arcs[a].TriangleA, topo.Arcs[a].TriangleB,
-      Graph::edge_property_type(w[a], static_cast<int>(a)), graph);
+    const int f = topo.Arcs[a].TriangleA, g = topo.Arcs[a].TriangleB;
+    const auto rf = components.find_set(f), rg = components.find_set(g);
+    if (rf != rg)
+    {
+      components.link(rf, rg);
+      treeArcs.emplace_back(std::min(f, g), std::max(f, g));
+    }
   }
-  std::vector<Edge> forest;
-  forest.reserve(m);
-  boost::kruskal_minimum_spanning_tree(graph, std::back_inserter(forest));
 
   // Tree adjacency in CSR form, children in arc order so the traversal is
   // deterministic.
   std::vector<int> degree(m + 1, 0);
-  for (const Edge& e : forest)
+  for (const auto& [f, g] : treeArcs)
   {
-    ++degree[boost::source(e, graph) + 1];
-    ++degree[boost::target(e, graph) + 1];
+    ++degree[f + 1];
+    ++degree[g + 1];
   }
   for (int g = 0; g < m; ++g)
   {
@@ -73,11 +83,6 @@ DualTree DualTree::Build(
   }
   std::vector<int> adjacency(degree[m]);
   std::vector<int> fill(degree.begin(), degree.end() - 1);
-  std::vector<std::pair<int, int>> treeArcs;
-  for (const Edge& e : forest)
-  {
-    treeArcs.emplace_back(static_cast<int>(boost::source(e, graph)), static_cast<int>(boost::target(e, graph)));
-  }
   std::sort(treeArcs.begin(), treeArcs.end());
   for (const auto& [s, t] : treeArcs)
   {
@@ -90,7 +95,7 @@ DualTree DualTree::Build(
   }
 
   DualTree tree;
-  tree.TreeArcs = static_cast<int>(forest.size());
+  tree.TreeArcs = static_cast<int>(treeArcs.size());
   tree.Component.assign(m, -1);
   tree.Parent.assign(m, -1);
   tree.Order.reserve(m);

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The dual graph (a node per triangle, an arc per manifold edge) weighted by
 // how much the two triangles bend against each other between the poses, and
-// its minimum spanning forest (Boost Graph Library): the most rigid paths
+// its minimum spanning forest (Kruskal with the Boost Graph Library's
+// disjoint sets): the most rigid paths
 // along which the shape-space reconstruction propagates. One tree per
 // connected component of the dual graph, each with a fixed root triangle.
 #ifndef imorph_DualTree_h

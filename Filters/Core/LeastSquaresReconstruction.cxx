@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "LeastSquaresReconstruction.h"
 
+#include <cstdlib>
 #include <numeric>
+#include <string>
 
 namespace imorph
 {
@@ -50,8 +52,29 @@ std::vector<bool> ChooseAnchors(const MeshTopology& topo, const DualTree& tree)
   return anchored;
 }
 
-LeastSquaresStitching::LeastSquaresStitching(
-  const MeshTopology& topo, const std::vector<bool>& anchored, const std::vector<double>& weights)
+bool HaveCholmod()
+{
+#ifdef ISOMETRICMORPH_HAVE_CHOLMOD
+  return true;
+#else
+  return false;
+#endif
+}
+
+SparseSolver DefaultSparseSolver()
+{
+  // ISOMETRICMORPH_SOLVER=ldlt (or cholmod) overrides the build's choice, so
+  // that the benchmark can measure both with one build.
+  const char* choice = std::getenv("ISOMETRICMORPH_SOLVER");
+  if (choice && std::string(choice) == "ldlt")
+  {
+    return SparseSolver::SimplicialLDLT;
+  }
+  return HaveCholmod() ? SparseSolver::Cholmod : SparseSolver::SimplicialLDLT;
+}
+
+LeastSquaresStitching::LeastSquaresStitching(const MeshTopology& topo,
+  const std::vector<bool>& anchored, const std::vector<double>& weights, SparseSolver solver)
   : Weights(weights)
 {
   const int n = topo.NumberOfPoints;
@@ -104,24 +127,36 @@ LeastSquaresStitching::LeastSquaresStitching(
   l.setFromTriplets(ff.begin(), ff.end());
   this->FreeAnchored.resize(nf, static_cast<Eigen::Index>(this->AnchoredPoints.size()));
   this->FreeAnchored.setFromTriplets(fa.begin(), fa.end());
-  if (nf > 0)
+  if (nf == 0)
   {
-    this->Solver.compute(l);
+    return;
   }
+#ifdef ISOMETRICMORPH_HAVE_CHOLMOD
+  if (solver == SparseSolver::Cholmod)
+  {
+    this->Supernodal = std::make_unique<Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>>>();
+    this->Supernodal->compute(l);
+    return;
+  }
+#endif
+  (void)solver;
+  this->Simplicial = std::make_unique<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>>();
+  this->Simplicial->compute(l);
 }
 
 void LeastSquaresStitching::Stitch(const MeshTopology& topo, const TriangleSoup& soup, Points& x) const
 {
   const int m = static_cast<int>(topo.Cells.size());
-  Points edges(3, 3 * m);
+  this->EdgeBuffer.resize(3, 3 * m);
   for (int g = 0; g < m; ++g)
   {
     for (int k = 0; k < 3; ++k)
     {
-      edges.col(3 * g + k) = soup.Copies.col(3 * g + (k + 1) % 3) - soup.Copies.col(3 * g + k);
+      this->EdgeBuffer.col(3 * g + k) =
+        soup.Copies.col(3 * g + (k + 1) % 3) - soup.Copies.col(3 * g + k);
     }
   }
-  this->StitchEdges(topo, edges, x);
+  this->StitchEdges(topo, this->EdgeBuffer, x);
 }
 
 void LeastSquaresStitching::StitchEdges(const MeshTopology& topo, const Points& edges, Points& x) const
@@ -158,7 +193,12 @@ void LeastSquaresStitching::StitchEdges(const MeshTopology& topo, const Points& 
     xa.row(a) = x.col(this->AnchoredPoints[a]).transpose();
   }
   rhs -= this->FreeAnchored * xa;
-  const Eigen::MatrixX3d xf = this->Solver.solve(rhs);
+#ifdef ISOMETRICMORPH_HAVE_CHOLMOD
+  const Eigen::MatrixX3d xf = this->Supernodal ? Eigen::MatrixX3d(this->Supernodal->solve(rhs))
+                                               : Eigen::MatrixX3d(this->Simplicial->solve(rhs));
+#else
+  const Eigen::MatrixX3d xf = this->Simplicial->solve(rhs);
+#endif
   for (Eigen::Index f = 0; f < nf; ++f)
   {
     x.col(this->FreePoints[f]) = xf.row(f).transpose();

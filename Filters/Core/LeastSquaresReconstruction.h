@@ -11,11 +11,26 @@
 #include "TreePlacement.h"
 
 #include <Eigen/SparseCholesky>
+#ifdef ISOMETRICMORPH_HAVE_CHOLMOD
+#include <Eigen/CholmodSupport>
+#endif
 
 #include <memory>
 
 namespace imorph
 {
+/// The sparse Cholesky factorisation behind every least-squares solve.
+enum class SparseSolver
+{
+  SimplicialLDLT, ///< Eigen's own, always available
+  Cholmod         ///< SuiteSparse CHOLMOD (supernodal), when built with it
+};
+
+/// Whether this build has CHOLMOD, and the solver used by default: CHOLMOD
+/// when available (measured faster at every size, see the benchmark report).
+bool HaveCholmod();
+SparseSolver DefaultSparseSolver();
+
 class LeastSquaresStitching
 {
 public:
@@ -24,7 +39,7 @@ public:
   /// `weights` (3 per triangle, edge k of triangle g at 3g + k; empty for
   /// all 1) weigh each triangle's edge terms.
   LeastSquaresStitching(const MeshTopology& topo, const std::vector<bool>& anchored,
-    const std::vector<double>& weights = {});
+    const std::vector<double>& weights = {}, SparseSolver solver = DefaultSparseSolver());
 
   /// Stitches the soup. `x` holds the anchored positions on entry and all
   /// positions on exit.
@@ -43,7 +58,12 @@ private:
   Eigen::SparseMatrix<double> FreeAnchored; // L restricted to free rows, anchored columns
   std::vector<int> AnchoredPoints;
   std::vector<double> Weights;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> Solver;
+  std::unique_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>> Simplicial;
+#ifdef ISOMETRICMORPH_HAVE_CHOLMOD
+  std::unique_ptr<Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>>> Supernodal;
+#endif
+  /// Reused per frame, so a frame allocates nothing of the mesh's size.
+  mutable Points EdgeBuffer;
 };
 
 /// The points, per connected piece of the vertex graph, to anchor: the root
