@@ -159,6 +159,13 @@ void DeformationGradientMorph::Setup(
     }
   }
 
+  this->Axis.resize(3, m);
+  this->Angle.resize(m);
+  for (int g = 0; g < m; ++g)
+  {
+    this->Angle[g] = this->Omega.col(g).norm();
+    this->Axis.col(g) = this->Angle[g] > 0.0 ? Vec3(this->Omega.col(g) / this->Angle[g]) : Vec3::UnitZ();
+  }
   this->Edge0.resize(3, 3 * m);
   this->StretchedEdge0.resize(3, 3 * m);
   for (int g = 0; g < m; ++g)
@@ -226,17 +233,14 @@ void DeformationGradientMorph::Evaluate(const MeshTopology& topo, double t, Poin
   for (int g = 0; g < m; ++g)
   {
     // Rodrigues' rotation by t |w| about w / |w| of (1 - t) e + t S e.
-    const Vec3 w = this->Omega.col(g);
-    const double angle = w.norm();
-    const Vec3 axis = angle > 0.0 ? Vec3(w / angle) : Vec3::UnitZ();
-    const double c = std::cos(t * angle), s = std::sin(t * angle);
+    const Vec3 axis = this->Axis.col(g);
+    const double c = std::cos(t * this->Angle[g]), s = std::sin(t * this->Angle[g]);
     for (int k = 0; k < 3; ++k)
     {
       const Vec3 v = (1.0 - t) * this->Edge0.col(3 * g + k) + t * this->StretchedEdge0.col(3 * g + k);
       edges.col(3 * g + k) = c * v + s * axis.cross(v) + (1.0 - c) * axis.dot(v) * axis;
     }
   }
-  x = (1.0 - t) * this->X0 + t * this->X1; // pinned points start on their linear path
   this->Stitching->StitchEdges(topo, edges, x);
   // Move each piece so its centroid follows the linear path.
   Points shift = -((1.0 - t) * this->Centroid0 + t * this->Centroid1);

@@ -35,7 +35,8 @@ public:
   void Setup(const MeshTopology& topo, const Points& x0, const Points& x1, StitchWeights weights,
     bool unwrap = true);
 
-  /// S(t) into x (resized).
+  /// S(t) into x. On entry x holds the linear blend (1 - t) S0 + t S1 (the
+  /// caller has it already; the pinned points start there).
   void Evaluate(const MeshTopology& topo, double t, Points& x) const;
 
   /// Rotation vector (axis times angle, after unwrapping) of each triangle.
@@ -44,6 +45,8 @@ public:
 private:
   Points X0, X1;
   Points Omega;                          // 3 x m
+  Points Axis;                           // unit rotation axis per triangle
+  Eigen::VectorXd Angle;                 // rotation angle per triangle (after unwrapping)
   std::vector<Eigen::Matrix3d> Stretch;  // S per triangle (setup only)
   // Per half-edge (column 3g + k): edge k of triangle g in S0, and S times it,
   // so a frame is (1 - t) e + t S e rotated by R(t): no matrix per triangle.

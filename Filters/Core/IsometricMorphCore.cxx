@@ -98,7 +98,7 @@ MorphFrame IsometricMorphCore::Evaluate(double t, const ProgressCallback& progre
 
   if (this->Opts.MorphMethod == Method::DeformationGradient)
   {
-    this->Gradient.Evaluate(this->Topo, t, frame.Positions);
+    this->Gradient.Evaluate(this->Topo, t, frame.Positions); // starts from the linear blend
   }
   else if (this->Opts.MorphMethod == Method::ShapeSpace)
   {

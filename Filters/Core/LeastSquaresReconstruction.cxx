@@ -167,7 +167,9 @@ void LeastSquaresStitching::StitchEdges(const MeshTopology& topo, const Points& 
     return;
   }
   // Right-hand side: the (weighted) divergence of the wanted edge vectors.
-  Eigen::MatrixX3d rhs = Eigen::MatrixX3d::Zero(nf, 3);
+  // Accumulated as 3 x n (each point's xyz contiguous, so the scattered
+  // additions touch one cache line), transposed once for the solver.
+  Points divergence = Points::Zero(3, nf);
   const int m = static_cast<int>(topo.Cells.size());
   for (int g = 0; g < m; ++g)
   {
@@ -179,11 +181,11 @@ void LeastSquaresStitching::StitchEdges(const MeshTopology& topo, const Points& 
       const Vec3 e = w * edges.col(3 * g + k);
       if (this->FreeIndex[c[kn]] >= 0)
       {
-        rhs.row(this->FreeIndex[c[kn]]) += e.transpose();
+        divergence.col(this->FreeIndex[c[kn]]) += e;
       }
       if (this->FreeIndex[c[k]] >= 0)
       {
-        rhs.row(this->FreeIndex[c[k]]) -= e.transpose();
+        divergence.col(this->FreeIndex[c[k]]) -= e;
       }
     }
   }
@@ -192,6 +194,7 @@ void LeastSquaresStitching::StitchEdges(const MeshTopology& topo, const Points& 
   {
     xa.row(a) = x.col(this->AnchoredPoints[a]).transpose();
   }
+  Eigen::MatrixX3d rhs = divergence.transpose();
   rhs -= this->FreeAnchored * xa;
 #ifdef ISOMETRICMORPH_HAVE_CHOLMOD
   const Eigen::MatrixX3d xf = this->Supernodal ? Eigen::MatrixX3d(this->Supernodal->solve(rhs))
@@ -199,9 +202,10 @@ void LeastSquaresStitching::StitchEdges(const MeshTopology& topo, const Points& 
 #else
   const Eigen::MatrixX3d xf = this->Simplicial->solve(rhs);
 #endif
+  const Points solved = xf.transpose();
   for (Eigen::Index f = 0; f < nf; ++f)
   {
-    x.col(this->FreePoints[f]) = xf.row(f).transpose();
+    x.col(this->FreePoints[f]) = solved.col(f);
   }
 }
 

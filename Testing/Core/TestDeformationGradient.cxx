@@ -72,7 +72,7 @@ int main()
   {
     DeformationGradientMorph morph;
     morph.Setup(topo, tube200.Source, tube200.Target, StitchWeights::Cotangent, unwrap);
-    Points x;
+    Points x = 0.5 * (tube200.Source + tube200.Target); // Evaluate starts from the linear blend
     morph.Evaluate(topo, 0.5, x);
     const double rms = RmsAtHalf(topo, tube200.Source, tube200.Target, x);
     std::cout << "tube twisted 200 degrees, unaligned, " << (unwrap ? "unwrapped" : "shortest arc")

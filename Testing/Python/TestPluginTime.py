@@ -55,6 +55,10 @@ expect(morph.GetDataInformation().GetNumberOfPoints() == 8431, "Paper reconstruc
 morph.Method = "Linear"
 morph.UpdatePipeline(0.5)
 expect(morph.GetDataInformation().GetNumberOfPoints() == 8431, "Linear method runs")
+morph.Method = "DeformationGradient"
+morph.StitchingWeights = "Area"
+morph.UpdatePipeline(0.5)
+expect(morph.GetDataInformation().GetNumberOfPoints() == 8431, "DeformationGradient method runs")
 
 print("TestPluginTime: %s" % ("all checks passed" if not failures else "%d check(s) failed" % len(failures)))
 sys.exit(1 if failures else 0)
