@@ -30,15 +30,6 @@ bool EdgeFrame(const Points& x, const Triangle& c, Eigen::Matrix3d& frame)
   return true;
 }
 
-int FindRoot(std::vector<int>& parent, int v)
-{
-  while (parent[v] != v)
-  {
-    parent[v] = parent[parent[v]];
-    v = parent[v];
-  }
-  return v;
-}
 }
 
 std::vector<double> StitchingWeights(const MeshTopology& topo, const Points& x0, StitchWeights kind)
@@ -183,18 +174,17 @@ void DeformationGradientMorph::Setup(
 
   // Pieces of the vertex graph: one pinned point each, centroids on their
   // linear path.
-  std::vector<int> parent(n);
-  std::iota(parent.begin(), parent.end(), 0);
+  DisjointSets pieces(n);
   for (const auto& e : topo.Edges)
   {
-    parent[FindRoot(parent, e[0])] = FindRoot(parent, e[1]);
+    pieces.Union(e[0], e[1]);
   }
   this->Piece.assign(n, -1);
   this->Pinned.clear();
   std::vector<int> pieceOfRoot(n, -1);
   for (int v = 0; v < n; ++v)
   {
-    const int r = FindRoot(parent, v);
+    const int r = pieces.Find(v);
     if (pieceOfRoot[r] < 0)
     {
       pieceOfRoot[r] = static_cast<int>(this->Pinned.size());

@@ -7,27 +7,14 @@
 
 namespace imorph
 {
-namespace
-{
-int FindRoot(std::vector<int>& parent, int v)
-{
-  while (parent[v] != v)
-  {
-    parent[v] = parent[parent[v]];
-    v = parent[v];
-  }
-  return v;
-}
-}
 
 std::vector<bool> ChooseAnchors(const MeshTopology& topo, const DualTree& tree)
 {
   const int n = topo.NumberOfPoints;
-  std::vector<int> parent(n);
-  std::iota(parent.begin(), parent.end(), 0);
+  DisjointSets pieces(n);
   for (const auto& e : topo.Edges)
   {
-    parent[FindRoot(parent, e[0])] = FindRoot(parent, e[1]);
+    pieces.Union(e[0], e[1]);
   }
   std::vector<bool> pieceAnchored(n, false);
   std::vector<bool> anchored(n, false);
@@ -35,7 +22,7 @@ std::vector<bool> ChooseAnchors(const MeshTopology& topo, const DualTree& tree)
   for (int k = 0; k < tree.NumberOfComponents(); ++k)
   {
     const int v = topo.Cells[tree.RootTriangle(k)][0];
-    const int piece = FindRoot(parent, v);
+    const int piece = pieces.Find(v);
     if (!pieceAnchored[piece])
     {
       pieceAnchored[piece] = true;
@@ -44,7 +31,7 @@ std::vector<bool> ChooseAnchors(const MeshTopology& topo, const DualTree& tree)
   }
   for (int v = 0; v < n; ++v)
   {
-    if (!pieceAnchored[FindRoot(parent, v)])
+    if (!pieceAnchored[pieces.Find(v)])
     {
       anchored[v] = true; // a point in no triangle
     }

@@ -9,6 +9,40 @@
 
 namespace imorph
 {
+/// Union-find over indices 0..n-1 (path halving): connected pieces of the
+/// vertex graph, cycle detection in skeletons.
+class DisjointSets
+{
+public:
+  explicit DisjointSets(int n)
+    : Parent(static_cast<size_t>(n))
+  {
+    for (int v = 0; v < n; ++v)
+    {
+      this->Parent[v] = v;
+    }
+  }
+  int Find(int v)
+  {
+    while (this->Parent[v] != v)
+    {
+      this->Parent[v] = this->Parent[this->Parent[v]];
+      v = this->Parent[v];
+    }
+    return v;
+  }
+  /// Joins the sets of a and b; false when they were one set already.
+  bool Union(int a, int b)
+  {
+    const int ra = this->Find(a), rb = this->Find(b);
+    this->Parent[ra] = rb;
+    return ra != rb;
+  }
+
+private:
+  std::vector<int> Parent;
+};
+
 struct DualArc
 {
   int TriangleA;

@@ -1,24 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "SkeletonShapeSpace.h"
 
+#include "MeshTopology.h"
 #include "Slerp.h"
 
 #include <numeric>
 
 namespace imorph
 {
-namespace
-{
-int Find(std::vector<int>& parent, int v)
-{
-  while (parent[v] != v)
-  {
-    parent[v] = parent[parent[v]];
-    v = parent[v];
-  }
-  return v;
-}
-}
 
 void SkeletonMorph::Setup(const Points& source, const Points& target, const std::vector<Bone>& bones,
   bool align, int rootPoint)
@@ -38,8 +27,7 @@ void SkeletonMorph::Setup(const Points& source, const Points& target, const std:
     }
   }
   // A forest: every bone must join two trees so far apart.
-  std::vector<int> parent(n);
-  std::iota(parent.begin(), parent.end(), 0);
+  DisjointSets trees(n);
   std::vector<std::vector<std::pair<int, int>>> adjacent(n);
   for (size_t b = 0; b < bones.size(); ++b)
   {
@@ -52,13 +40,11 @@ void SkeletonMorph::Setup(const Points& source, const Points& target, const std:
     {
       throw InputError("bone " + std::to_string(b) + " joins joint " + std::to_string(i) + " to itself");
     }
-    const int ri = Find(parent, i), rj = Find(parent, j);
-    if (ri == rj)
+    if (!trees.Union(i, j))
     {
       throw InputError("bone " + std::to_string(b) + " (joints " + std::to_string(i) + ", " +
         std::to_string(j) + ") closes a cycle: a skeleton must be a tree or a forest");
     }
-    parent[ri] = rj;
     adjacent[i].emplace_back(j, static_cast<int>(b));
     adjacent[j].emplace_back(i, static_cast<int>(b));
   }
