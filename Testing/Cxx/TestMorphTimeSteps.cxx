@@ -14,6 +14,35 @@
 
 #include <cmath>
 
+namespace
+{
+// Counts progress events and keeps the last value.
+class ProgressCount : public vtkCommand
+{
+public:
+  static ProgressCount* New() { return new ProgressCount; }
+  void Execute(vtkObject*, unsigned long, void* data) override
+  {
+    this->Last = *static_cast<double*>(data);
+    ++this->Count;
+  }
+  int Count = 0;
+  double Last = -1.0;
+};
+
+// Asks the algorithm to abort at its first progress report, as ParaView's
+// abort button does.
+class AbortOnProgress : public vtkCommand
+{
+public:
+  static AbortOnProgress* New() { return new AbortOnProgress; }
+  void Execute(vtkObject* caller, unsigned long, void*) override
+  {
+    static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+  }
+};
+}
+
 int main()
 {
   auto horse0 = ReadPose("horse-gallop-0001.ply");
@@ -91,5 +120,22 @@ int main()
   plain->Update();
   vtkDataArray* counts = plain->GetOutput()->GetFieldData()->GetArray("MaxCandidatesPerPoint");
   Expect(counts && counts->GetTuple1(0) > 1e6, "Paper reports compounding candidate counts");
+  // Progress reaches the progress bar, and an abort leaves an empty output.
+  vtkNew<vtkIsometricMorph> watched;
+  watched->SetInputData(0, horse0);
+  watched->SetTargetData(horse1);
+  vtkNew<ProgressCount> progress;
+  watched->AddObserver(vtkCommand::ProgressEvent, progress);
+  watched->Update();
+  Expect(progress->Count >= 3, "progress reported during setup and frame (" +
+      std::to_string(progress->Count) + " events)");
+  Expect(progress->Last == 1.0, "progress ends at 1");
+  vtkNew<vtkIsometricMorph> aborted;
+  aborted->SetInputData(0, horse0);
+  aborted->SetTargetData(horse1);
+  vtkNew<AbortOnProgress> stopper;
+  aborted->AddObserver(vtkCommand::ProgressEvent, stopper);
+  aborted->Update();
+  Expect(aborted->GetOutput()->GetNumberOfPoints() == 0, "an aborted update leaves an empty output");
   return TestResult("TestMorphTimeSteps");
 }
