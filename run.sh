@@ -64,9 +64,11 @@ demo() {
   xvfb-run -a -s "-screen 0 1280x1024x24" pvpython Examples/demo_render.py "$(plugin)" Data "$out"
   echo "== skeleton morph, walk frame 0 to 240 (pvpython and the plugin)"
   xvfb-run -a -s "-screen 0 1280x1024x24" pvpython Examples/demo_skeleton.py "$(plugin)" Data "$out"
-  echo "== metrics (SPEC.md), shape space vs linear blend"
-  "$BUILD/bin/MorphBenchmark" --frames 20 --methods Linear,LeastSquares,Paper --csv "$out/metrics.csv" \
-    horse Data/horse-gallop-0001.ply Data/horse-gallop-0020.ply
+  echo "== metrics (SPEC.md), shape space vs linear blend (and the other methods)"
+  for method in Linear LeastSquares DeformationGradient Paper; do
+    "$BUILD/bin/MorphBenchmark" --mesh horse Data/horse-gallop-0001.ply Data/horse-gallop-0020.ply \
+      --method "$method" --frames 20 --csv "$out/metrics.csv"
+  done
   echo "== wrote $out"
   ls "$out" | sed -n '1,3p;$p'
 }
