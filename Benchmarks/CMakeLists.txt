@@ -13,5 +13,5 @@ if (BUILD_TESTING)
     COMMAND "${SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/benchmark.py" --quick
       --build "${PROJECT_BINARY_DIR}" --data "${PROJECT_SOURCE_DIR}/Data"
       --out "${CMAKE_CURRENT_BINARY_DIR}/quick")
-  set_tests_properties(Benchmark.Quick PROPERTIES PASS_REGULAR_EXPRESSION "benchmark: 9 results parsed")
+  set_tests_properties(Benchmark.Quick PROPERTIES PASS_REGULAR_EXPRESSION "benchmark: 16 results parsed")
 endif ()

@@ -8,7 +8,9 @@
 //
 //   MorphBenchmark --mesh NAME SOURCE.ply TARGET.ply --method METHOD
 //                  [--frames 20] [--solver cholmod|ldlt] [--csv FILE]
-// METHOD: Linear, LeastSquares, Paper (ShapeSpace reconstructions), DeformationGradient.
+//                  [--iterations N] [--normal-weight W]
+// METHOD: Linear, LeastSquares, Paper (ShapeSpace reconstructions),
+// DeformationGradient, Refined (the default morph; N and W its settings).
 #include "IsometricMorphCore.h"
 #include "MorphMetrics.h"
 #include "vtkIsometricMorph.h"
@@ -100,6 +102,8 @@ int main(int argc, char* argv[])
 {
   std::string mesh, sourceFile, targetFile, method = "LeastSquares", csv, solver;
   int frames = 20;
+  int iterations = -1;       // Refined: -1 keeps the filter's default
+  double normalWeight = 0.0; // Refined: pull toward the SLERP normals
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -120,6 +124,14 @@ int main(int argc, char* argv[])
     else if (a == "--csv" && i + 1 < argc)
     {
       csv = argv[++i];
+    }
+    else if (a == "--iterations" && i + 1 < argc)
+    {
+      iterations = std::atoi(argv[++i]);
+    }
+    else if (a == "--normal-weight" && i + 1 < argc)
+    {
+      normalWeight = std::atof(argv[++i]);
     }
     else if (a == "--solver" && i + 1 < argc)
     {
@@ -165,15 +177,29 @@ int main(int argc, char* argv[])
   {
     morph->SetMethodToLinear();
   }
+  else if (method == "LeastSquares")
+  {
+    morph->SetMethodToShapeSpace();
+  }
   else if (method == "Paper")
   {
+    morph->SetMethodToShapeSpace();
     morph->SetReconstructionToPaper();
   }
   else if (method == "DeformationGradient")
   {
     morph->SetMethodToDeformationGradient();
   }
-  else if (method != "LeastSquares")
+  else if (method == "Refined")
+  {
+    morph->SetMethodToRefined();
+    if (iterations >= 0)
+    {
+      morph->SetRefinementIterations(iterations);
+    }
+    morph->SetNormalWeight(normalWeight);
+  }
+  else
   {
     std::cerr << "unknown method " << method << "\n";
     return 2;
@@ -224,9 +250,13 @@ int main(int argc, char* argv[])
     : (std::getenv("ISOMETRICMORPH_SOLVER") ? std::getenv("ISOMETRICMORPH_SOLVER")
                                             : (imorph::HaveCholmod() ? "cholmod" : "ldlt"));
 
+  const std::string label = method == "Refined"
+    ? method + "-N" + std::to_string(morph->GetRefinementIterations()) +
+      (normalWeight > 0 ? "-pull" : "")
+    : method;
   std::printf("%-12s %-20s %8lld tris  setup %8.4f s (%5.2f normals)  frame %9.5f s (%5.2f normals)"
               "  rms(0.5) %.5f  Q/Q* %.3f  peak %7.0f MB (%.2f KB/tri)  [%s, %s]\n",
-    mesh.c_str(), method.c_str(), triangles, setup, setup / normalsPass, frame, frame / normalsPass,
+    mesh.c_str(), label.c_str(), triangles, setup, setup / normalsPass, frame, frame / normalsPass,
     at[1].RelativeRmsLengthError, q, peak, peak * 1024.0 / triangles, backend.c_str(), solverUsed);
 
   if (!csv.empty())
@@ -237,24 +267,27 @@ int main(int argc, char* argv[])
     std::ofstream out(csv, std::ios::app);
     if (fresh)
     {
-      out << "mesh,method,triangles,backend,solver,normals_s,setup_s,frame_s,peak_MB,q_ratio,"
-             "endpoint_error";
+      out << "mesh,method,iterations,normal_weight,triangles,backend,solver,normals_s,setup_s,"
+             "frame_s,peak_MB,q_ratio,endpoint_error";
       for (const char* t : { "0.25", "0.5", "0.75" })
       {
-        for (const char* m : { "rms_length", "max_length", "mean_normal_deg", "max_normal_deg",
-               "area_drift", "volume_drift", "progress" })
+        for (const char* m : { "rms_length", "max_length", "p99_length", "mean_normal_deg",
+               "max_normal_deg", "area_drift", "volume_drift", "progress" })
         {
           out << "," << m << "@" << t;
         }
       }
       out << ",max_candidates,total_candidates\n";
     }
-    out << mesh << "," << method << "," << triangles << "," << backend << "," << solverUsed << ","
+    out << mesh << "," << method << ","
+        << (method == "Refined" ? morph->GetRefinementIterations() : 0) << ","
+        << (method == "Refined" ? normalWeight : 0.0) << "," << triangles << "," << backend << ","
+        << solverUsed << ","
         << normalsPass << "," << setup << "," << frame << "," << peak << "," << q << "," << endpoint;
     for (const imorph::FrameMetrics& m : at)
     {
       out << "," << m.RelativeRmsLengthError << "," << m.MaxRelativeLengthError << ","
-          << m.MeanNormalAngle << "," << m.MaxNormalAngle << "," << m.AreaDrift << ","
+          << m.P99RelativeLengthError << "," << m.MeanNormalAngle << "," << m.MaxNormalAngle << "," << m.AreaDrift << ","
           << m.VolumeDrift << "," << m.Progress;
     }
     out << "," << maxCandidates << "," << totalCandidates << "\n";

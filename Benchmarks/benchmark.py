@@ -16,7 +16,10 @@ import platform
 import subprocess
 import sys
 
-METHODS = ["Linear", "LeastSquares", "DeformationGradient", "Paper"]
+METHODS = ["Linear", "LeastSquares", "DeformationGradient", "Paper", "Refined"]
+# The refined method's quality/time curve: iterations, and the soft normal pull.
+SWEEP = [(1, 0.0), (3, 0.0), (10, 0.0), (30, 0.0), (5, 0.1)]
+DEFAULT_ITERATIONS = 5
 # Real pairs (source, target) under the shared data folder.
 REAL = [
     ("hand", "hand/hand-0.ply", "hand/hand-20.ply"),
@@ -42,12 +45,22 @@ def run(cmd, **kw):
     return subprocess.run(cmd, check=True, env=ENV, **kw)
 
 
-def measure(build, out_csv, mesh, source, target, method, frames, solver=None):
+def measure(build, out_csv, mesh, source, target, method, frames, solver=None, iterations=None,
+            normal_weight=None):
     cmd = [os.path.join(build, "bin", "MorphBenchmark"), "--mesh", mesh, source, target,
            "--method", method, "--frames", str(frames), "--csv", out_csv]
     if solver:
         cmd += ["--solver", solver]
+    if iterations is not None:
+        cmd += ["--iterations", str(iterations)]
+    if normal_weight:
+        cmd += ["--normal-weight", str(normal_weight)]
     run(cmd)
+
+
+def sweep(build, out_csv, mesh, source, target, frames):
+    for n, w in SWEEP:
+        measure(build, out_csv, mesh, source, target, "Refined", frames, iterations=n, normal_weight=w)
 
 
 def subdivide(shared, out, name, levels):
@@ -82,11 +95,28 @@ def read_rows(path):
     return rows
 
 
-def find(rows, mesh, method, solver=None):
+def find(rows, mesh, method, solver=None, iterations=None, normal_weight=0.0):
+    """The row of a mesh and method; Refined rows default to the product's
+    default (DEFAULT_ITERATIONS, no normal pull)."""
+    if method == "Refined" and iterations is None:
+        iterations = DEFAULT_ITERATIONS
     for r in rows:
-        if r["mesh"] == mesh and r["method"] == method and (solver is None or r["solver"] == solver):
-            return r
+        if r["mesh"] != mesh or r["method"] != method:
+            continue
+        if solver is not None and r["solver"] != solver:
+            continue
+        if method == "Refined" and (r["iterations"] != iterations or r["normal_weight"] != normal_weight):
+            continue
+        if method != "Refined" and solver is None and r["solver"] == "ldlt":
+            continue
+        return r
     return None
+
+
+def variant_label(r):
+    if r["method"] != "Refined":
+        return r["method"]
+    return "Refined N=%d%s" % (r["iterations"], " pull %g" % r["normal_weight"] if r["normal_weight"] else "")
 
 
 def fmt(x, digits=4):
@@ -134,8 +164,8 @@ def write_report(rows, report_dir, command):
     lines += ["## Edge-length fidelity on real pairs (t = 0.5)", "",
               "Relative RMS edge-length error against the linearly interpolated lengths (lower is better),",
               "and the shape-space least-squares error as a fraction of the linear blend's.", "",
-              "| mesh | triangles | Linear | LeastSquares | DeformationGradient | Paper | LeastSquares / Linear |",
-              "|---|---|---|---|---|---|---|"]
+              "| mesh | triangles | Linear | LeastSquares | DeformationGradient | Paper | Refined (default) | LeastSquares / Linear |",
+              "|---|---|---|---|---|---|---|---|"]
     for m in real:
         cells = [find(rows, m, meth) for meth in METHODS]
         lin, ls = cells[0], cells[1]
@@ -144,10 +174,34 @@ def write_report(rows, report_dir, command):
         lines.append("| %s | %d | %s | %s |" % (m, tri, " | ".join(
             fmt(c["rms_length@0.5"]) if c else "-" for c in cells), fmt(ratio, 3)))
     lines += ["", "Q/Q* over 11 frames (1 is the most isometric possible):", "",
-              "| mesh | Linear | LeastSquares | DeformationGradient | Paper |", "|---|---|---|---|---|"]
+              "| mesh | Linear | LeastSquares | DeformationGradient | Paper | Refined (default) |", "|---|---|---|---|---|---|"]
     for m in real:
         lines.append("| %s | %s |" % (m, " | ".join(
             fmt(c["q_ratio"], 4) if c else "-" for c in (find(rows, m, meth) for meth in METHODS))))
+
+    # The refined method: every metric per pair, the sweep over iterations.
+    lines += ["", "## The refined morph (the default): iterations and the normal pull", "",
+              "Starting from the deformation-gradient frame (N = 0 is DeformationGradient with the",
+              "refinement's uniform weights), N as-rigid-as-possible iterations toward the triangles with",
+              "the interpolated lengths; \"pull 0.1\" adds the soft pull of each normal toward its SLERP.", "",
+              "| mesh | variant | RMS | 99th pct | max | Q/Q* | mean normal (deg) | area drift | volume drift | frame (ms) | frame / normals |",
+              "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for m in meshes:
+        refined = sorted((r for r in rows if r["mesh"] == m and r["method"] == "Refined"),
+                         key=lambda r: (r["normal_weight"], r["iterations"]))
+        for r in refined:
+            lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+                m, variant_label(r), fmt(r["rms_length@0.5"]), fmt(r["p99_length@0.5"]), fmt(r["max_length@0.5"]),
+                fmt(r["q_ratio"], 4), fmt(r["mean_normal_deg@0.5"]), fmt(r["area_drift@0.5"]),
+                fmt(r["volume_drift@0.5"]), fmt(1000 * r["frame_s"]), fmt(r["frame_s"] / r["normals_s"], 3)))
+    one, default = find(rows, "horse", "Refined", iterations=1), find(rows, "horse", "Refined")
+    ten = find(rows, "horse", "Refined", iterations=10)
+    if one and default and ten:
+        lines += ["", "The default is N = %d without the pull: on the horse it has %.2f times less RMS error" % (
+            DEFAULT_ITERATIONS, one["rms_length@0.5"] / default["rms_length@0.5"]),
+            "than N = 1, and N = 10 only %.2f times less again for %.1f times the frame time." % (
+            default["rms_length@0.5"] / ten["rms_length@0.5"], ten["frame_s"] / default["frame_s"]),
+            "The pull trades a little length accuracy for normals closer to their SLERP.", ""]
 
     lines += ["", "## LeastSquares against DeformationGradient, metric by metric (t = 0.5)", "",
               "| mesh | metric | LeastSquares | DeformationGradient | better |", "|---|---|---|---|---|"]
@@ -223,6 +277,21 @@ def write_report(rows, report_dir, command):
         lin, ls = find(rows, m, "Linear"), find(rows, m, "LeastSquares")
         if lin and ls:
             check("%s LeastSquares / Linear RMS error" % m, ls["rms_length@0.5"] / lin["rms_length@0.5"], 0.35)
+    for m in real:
+        lin, ref = find(rows, m, "Linear"), find(rows, m, "Refined")
+        ls, dg = find(rows, m, "LeastSquares"), find(rows, m, "DeformationGradient")
+        if lin and ref:
+            check("%s Refined (default) / Linear RMS error" % m, ref["rms_length@0.5"] / lin["rms_length@0.5"], 0.1)
+        if ref and ls and dg:
+            for key, name in (("rms_length@0.5", "RMS"), ("p99_length@0.5", "99th percentile")):
+                check("%s Refined %s / best of ShapeSpace and DeformationGradient" % (m, name),
+                      ref[key] / min(ls[key], dg[key]), 1.0)
+            check("%s Refined (Q/Q* - 1) / best of the two" % m,
+                  (ref["q_ratio"] - 1) / max(1e-12, min(ls["q_ratio"], dg["q_ratio"]) - 1), 1.0)
+    for r in rows:
+        if r["mesh"] == big1 and r["method"] == "Refined":
+            bound = 4.0 if r["iterations"] == DEFAULT_ITERATIONS and not r["normal_weight"] else float("inf")
+            check("%s frame / normals pass at 338k" % variant_label(r), r["frame_s"] / r["normals_s"], bound)
     if checks:
         lines += ["", "## Targets", "", "| target | measured | bound | met |", "|---|---|---|---|"] + checks
 
@@ -263,6 +332,27 @@ def write_report(rows, report_dir, command):
     fig.savefig(os.path.join(report_dir, "frame_time.png"), dpi=110)
     plt.close(fig)
 
+    # Quality against time for the refined morph.
+    fig, ax = plt.subplots(figsize=(6.5, 4.5))
+    for m in meshes:
+        pts = sorted((r["frame_s"] * 1000, r["rms_length@0.5"], r["iterations"]) for r in rows
+                     if r["mesh"] == m and r["method"] == "Refined" and not r["normal_weight"])
+        dg = find(rows, m, "DeformationGradient")
+        if dg:
+            pts = [(dg["frame_s"] * 1000, dg["rms_length@0.5"], 0)] + pts
+        if len(pts) > 1:
+            ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-", label=m)
+            for p in pts:
+                ax.annotate("%d" % p[2], (p[0], p[1]), fontsize=7, xytext=(3, 3), textcoords="offset points")
+    ax.set_xlabel("time per frame (ms)")
+    ax.set_ylabel("RMS edge-length error at t = 0.5")
+    ax.set_title("Refined morph: quality against time (labels: iterations)")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(report_dir, "refinement_curve.png"), dpi=110)
+    plt.close(fig)
+
     fig, axes = plt.subplots(1, 3, figsize=(12, 4))
     for ax, (key, label) in zip(axes, [("rms_length@0.5", "RMS edge-length error (t = 0.5)"),
                                        ("q_ratio", "Q/Q* - 1"),
@@ -284,7 +374,8 @@ def write_report(rows, report_dir, command):
     fig.savefig(os.path.join(report_dir, "errors.png"), dpi=110)
     plt.close(fig)
     lines += ["", "## Plots", "", "![Time per frame against size](frame_time.png)", "",
-              "![Error metrics per method and mesh](errors.png)", ""]
+              "![Error metrics per method and mesh](errors.png)", "",
+              "![Quality against time of the refined morph](refinement_curve.png)", ""]
     with open(os.path.join(report_dir, "REPORT.md"), "w") as f:
         f.write("\n".join(lines))
     print("wrote", os.path.join(report_dir, "REPORT.md"))
@@ -313,18 +404,22 @@ def main():
         for mesh, s, t in QUICK:
             for meth in METHODS:
                 measure(a.build, results, mesh, os.path.join(a.data, s), os.path.join(a.data, t), meth, 3)
+        sweep(a.build, results, "hand", os.path.join(a.data, "hand-0.ply"), os.path.join(a.data, "hand-20.ply"), 3)
         measure(a.build, results, "hand", os.path.join(a.data, "hand-0.ply"),
                 os.path.join(a.data, "hand-20.ply"), "LeastSquares", 3, solver="ldlt")
     else:
         for mesh, s, t in REAL:
             for meth in METHODS:
                 measure(a.build, results, mesh, os.path.join(a.shared, s), os.path.join(a.shared, t), meth, 20)
+            sweep(a.build, results, mesh, os.path.join(a.shared, s), os.path.join(a.shared, t), 20)
         elephant = [os.path.join(a.shared, REAL[3][1]), os.path.join(a.shared, REAL[3][2])]
         measure(a.build, results, "elephant", *elephant, "LeastSquares", 20, solver="ldlt")
         for mesh, levels in SUBDIVIDED:
             src, tgt = subdivide(a.shared, a.out, mesh, levels)
-            for meth in ["Linear", "LeastSquares", "DeformationGradient"]:
+            for meth in ["Linear", "LeastSquares", "DeformationGradient", "Refined"]:
                 measure(a.build, results, mesh, src, tgt, meth, 20)
+            if mesh == "elephant-x1":
+                sweep(a.build, results, mesh, src, tgt, 20)
             measure(a.build, results, mesh, src, tgt, "LeastSquares", 20, solver="ldlt")
     rows = read_rows(results)
     expected = {(m, meth) for m, _, _ in (QUICK if a.quick else REAL) for meth in METHODS}

@@ -33,6 +33,7 @@ int main(int argc, char* argv[])
   {
     if (!std::strcmp(argv[i], "--paper"))
     {
+      morph->SetMethodToShapeSpace();
       morph->SetReconstructionToPaper();
     }
     else if (!std::strcmp(argv[i], "--linear"))

@@ -1,5 +1,5 @@
 # Renders the morph of the bundled horse poses with the plugin: for each of
-# t = 0, 0.25, 0.5, 0.75, 1 one PNG with the shape-space morph (left) beside
+# t = 0, 0.25, 0.5, 0.75, 1 one PNG with the default (refined) morph (left) beside
 # the linear blend of the aligned poses (right), both coloured by the
 # relative edge-length deviation from the interpolated lengths.
 #   pvpython demo_render.py IsometricMorph.so DataDir OutDir
@@ -49,7 +49,7 @@ bar.Visibility = 1
 bar.TitleColor = bar.LabelColor = [0.1, 0.1, 0.1]
 
 labels = []
-for text, x in (("shape space (least squares)", 0.08), ("linear blend", 0.66)):
+for text, x in (("isometric morph (default)", 0.08), ("linear blend", 0.66)):
     label = Text(Text=text)
     rep = Show(label, view)
     rep.WindowLocation = "Any Location"

@@ -176,7 +176,9 @@ bool SameOptions(const imorph::MorphOptions& a, const imorph::MorphOptions& b)
 {
   return a.Align == b.Align && a.MorphMethod == b.MorphMethod &&
     a.MorphReconstruction == b.MorphReconstruction && a.Weights == b.Weights &&
-    a.CandidateBudget == b.CandidateBudget && a.Weighting == b.Weighting;
+    a.CandidateBudget == b.CandidateBudget && a.Weighting == b.Weighting &&
+    a.Refinement.Iterations == b.Refinement.Iterations &&
+    a.Refinement.NormalWeight == b.Refinement.NormalWeight;
 }
 
 void AddScalarField(vtkFieldData* fd, const char* name, double value)
@@ -301,7 +303,10 @@ int vtkIsometricMorph::RequestData(vtkInformation* vtkNotUsed(request),
   options.Align = this->Alignment;
   options.MorphMethod = this->Method == LINEAR ? imorph::Method::Linear
     : this->Method == DEFORMATION_GRADIENT    ? imorph::Method::DeformationGradient
+    : this->Method == REFINED                 ? imorph::Method::Refined
                                               : imorph::Method::ShapeSpace;
+  options.Refinement.Iterations = this->RefinementIterations;
+  options.Refinement.NormalWeight = this->NormalWeight;
   options.Weighting = this->StitchingWeights == UNIFORM_WEIGHTS ? imorph::StitchWeights::Uniform
     : this->StitchingWeights == AREA_WEIGHTS                    ? imorph::StitchWeights::Area
                                                                 : imorph::StitchWeights::Cotangent;
@@ -366,8 +371,9 @@ int vtkIsometricMorph::RequestData(vtkInformation* vtkNotUsed(request),
     imorph::MorphFrame frame;
     if (in.Cells.Skeleton)
     {
-      // Skeletons are exact in shape space; the baselines blend linearly.
-      frame.Positions = options.MorphMethod == imorph::Method::ShapeSpace
+      // Skeletons are exact in shape space, whatever surface method is set;
+      // only the Linear baseline blends.
+      frame.Positions = options.MorphMethod != imorph::Method::Linear
         ? in.Skeleton.Evaluate(t)
         : imorph::Points((1.0 - t) * in.Skeleton.Source() + t * in.Skeleton.AlignedTarget());
       frame.PointSpread.setZero(frame.Positions.cols());
@@ -476,8 +482,11 @@ void vtkIsometricMorph::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Method: "
      << (this->Method == LINEAR ? "Linear"
            : this->Method == DEFORMATION_GRADIENT ? "DeformationGradient"
+           : this->Method == REFINED              ? "Refined"
                                                   : "ShapeSpace")
      << "\n";
+  os << indent << "RefinementIterations: " << this->RefinementIterations << "\n";
+  os << indent << "NormalWeight: " << this->NormalWeight << "\n";
   os << indent << "StitchingWeights: " << this->StitchingWeights << "\n";
   os << indent << "Reconstruction: " << (this->Reconstruction == PAPER ? "Paper" : "LeastSquares")
      << "\n";

@@ -75,7 +75,8 @@ public:
   {
     SHAPE_SPACE = 0,         ///< the paper's shape space (see Reconstruction)
     LINEAR = 1,              ///< linear blend of the aligned point coordinates (baseline)
-    DEFORMATION_GRADIENT = 2 ///< Xu et al. 2005, per-triangle rotation and stretch, Poisson solve
+    DEFORMATION_GRADIENT = 2, ///< Xu et al. 2005, per-triangle rotation and stretch, Poisson solve
+    REFINED = 3               ///< the deformation gradient refined toward the shape-space lengths (default)
   };
 
   /// Weights of the Poisson stitching of DEFORMATION_GRADIENT.
@@ -135,13 +136,37 @@ public:
 
   ///@{
   /**
-   * Morph method. Default SHAPE_SPACE.
+   * Morph method. Default REFINED: the deformation-gradient frame followed by
+   * RefinementIterations as-rigid-as-possible iterations toward the triangles
+   * with the shape space's interpolated edge lengths, the most isometric of
+   * the methods on every measured pair (see the benchmark report).
    */
-  vtkSetClampMacro(Method, int, SHAPE_SPACE, DEFORMATION_GRADIENT);
+  vtkSetClampMacro(Method, int, SHAPE_SPACE, REFINED);
   vtkGetMacro(Method, int);
   void SetMethodToShapeSpace() { this->SetMethod(SHAPE_SPACE); }
   void SetMethodToLinear() { this->SetMethod(LINEAR); }
   void SetMethodToDeformationGradient() { this->SetMethod(DEFORMATION_GRADIENT); }
+  void SetMethodToRefined() { this->SetMethod(REFINED); }
+  ///@}
+
+  ///@{
+  /**
+   * REFINED only: the number of refinement iterations (each one closed-form
+   * rotation fit per triangle and one back-substitution). Default 5, chosen
+   * from the benchmark's quality/time curve.
+   */
+  vtkSetClampMacro(RefinementIterations, int, 0, 1000);
+  vtkGetMacro(RefinementIterations, int);
+  ///@}
+
+  ///@{
+  /**
+   * REFINED only: weight of the pull of each triangle's plane toward the
+   * SLERP of its two normals. 0 (default) fits lengths best; 0.1 keeps
+   * normals closer to their interpolation for a little length accuracy.
+   */
+  vtkSetClampMacro(NormalWeight, double, 0.0, 10.0);
+  vtkGetMacro(NormalWeight, double);
   ///@}
 
   ///@{
@@ -212,7 +237,9 @@ protected:
   double MorphTime = 0.5;
   int NumberOfTimeSteps = 21;
   bool Alignment = true;
-  int Method = SHAPE_SPACE;
+  int Method = REFINED;
+  int RefinementIterations = 5;
+  double NormalWeight = 0.0;
   int Reconstruction = LEAST_SQUARES;
   int ArcWeights = DIHEDRAL_CHANGE;
   vtkIdType CandidateBudget = vtkIdType(1) << 22;

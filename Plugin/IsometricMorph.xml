@@ -48,13 +48,18 @@
 
       <!-- Settings. -->
       <IntVectorProperty name="Method" command="SetMethod"
-                         number_of_elements="1" default_values="0">
+                         number_of_elements="1" default_values="3">
         <EnumerationDomain name="enum">
+          <Entry value="3" text="Refined"/>
           <Entry value="0" text="ShapeSpace"/>
           <Entry value="1" text="Linear"/>
           <Entry value="2" text="DeformationGradient"/>
         </EnumerationDomain>
         <Documentation>
+          Refined (default): the deformation-gradient frame refined by a few
+          as-rigid-as-possible iterations toward triangles with the shape
+          space's interpolated edge lengths; the most isometric method on
+          every measured pair.
           ShapeSpace: the paper's shape-space morph (see Reconstruction).
           Linear: the linear blend of the aligned point coordinates, for
           comparison (what the Temporal Interpolator does; it shrinks parts
@@ -64,6 +69,32 @@
           180 degrees are unwrapped so neighbours turn the same way.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="RefinementIterations" command="SetRefinementIterations"
+                         number_of_elements="1" default_values="5">
+        <IntRangeDomain name="range" min="0" max="100"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="Method" value="3"/>
+        </Hints>
+        <Documentation>
+          Refined only: iterations of the refinement (each one rotation fit
+          per triangle and one solve). More is more isometric and slower; 5
+          balances the two (see the benchmark report's quality/time curve).
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="NormalWeight" command="SetNormalWeight"
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="Method" value="3"/>
+        </Hints>
+        <Documentation>
+          Refined only: pull of each triangle's plane toward the SLERP of its
+          two normals. 0 fits edge lengths best; about 0.1 keeps normals
+          closer to their interpolation for a little length accuracy.
+        </Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="StitchingWeights" command="SetStitchingWeights"
                          number_of_elements="1" default_values="2">
         <EnumerationDomain name="enum">
@@ -190,6 +221,8 @@
 
       <PropertyGroup label="Morph">
         <Property name="Method"/>
+        <Property name="RefinementIterations"/>
+        <Property name="NormalWeight"/>
         <Property name="Reconstruction"/>
         <Property name="StitchingWeights"/>
         <Property name="Alignment"/>

@@ -7,6 +7,7 @@ set(core_tests
   TestPaperCandidatesFaithful
   TestPolygonExactness
   TestRealDataQuality
+  TestRefinement
   TestRigidMotion
   TestSkeletonSynthetic
   TestSlerp)

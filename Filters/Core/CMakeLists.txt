@@ -6,6 +6,7 @@ add_library(IsometricMorphCore OBJECT
   DeformationGradient.cxx
   DualTree.cxx
   IsometricMorphCore.cxx
+  IsometricRefinement.cxx
   LeastSquaresReconstruction.cxx
   MeshTopology.cxx
   MorphMetrics.cxx
@@ -17,7 +18,8 @@ add_library(IsometricMorphCore OBJECT
   TreePlacement.cxx)
 target_include_directories(IsometricMorphCore PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
-target_link_libraries(IsometricMorphCore PUBLIC Eigen3::Eigen Boost::headers)
+find_package(Threads REQUIRED)
+target_link_libraries(IsometricMorphCore PUBLIC Eigen3::Eigen Boost::headers Threads::Threads)
 target_compile_features(IsometricMorphCore PUBLIC cxx_std_17)
 set_target_properties(IsometricMorphCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

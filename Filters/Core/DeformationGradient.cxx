@@ -232,7 +232,11 @@ void DeformationGradientMorph::Evaluate(const MeshTopology& topo, double t, Poin
     }
   }
   this->Stitching->StitchEdges(topo, edges, x);
-  // Move each piece so its centroid follows the linear path.
+  this->MoveCentroidsOntoLinearPath(t, x);
+}
+
+void DeformationGradientMorph::MoveCentroidsOntoLinearPath(double t, Points& x) const
+{
   Points shift = -((1.0 - t) * this->Centroid0 + t * this->Centroid1);
   for (Eigen::Index v = 0; v < x.cols(); ++v)
   {

@@ -42,6 +42,14 @@ public:
   /// Rotation vector (axis times angle, after unwrapping) of each triangle.
   const Points& RotationVectors() const { return this->Omega; }
 
+  /// The factorised Poisson system, for further solves on the same mesh
+  /// (the isometric refinement).
+  const LeastSquaresStitching& Stitcher() const { return *this->Stitching; }
+
+  /// Translates each connected piece so that its centroid lies on its
+  /// linear path at t.
+  void MoveCentroidsOntoLinearPath(double t, Points& x) const;
+
 private:
   Points X0, X1;
   Points Omega;                          // 3 x m

@@ -57,15 +57,19 @@ void IsometricMorphCore::Setup(const Points& source, const Points& target, const
 
   this->Stitching.reset();
   this->Anchored = ChooseAnchors(this->Topo, this->Tree_);
-  if (options.MorphMethod == Method::ShapeSpace &&
-    options.MorphReconstruction == Reconstruction::LeastSquares)
+  this->RefineFromShapeSpace = options.MorphMethod == Method::Refined &&
+    this->Tree_.NumberOfTreeArcs() == static_cast<int>(this->Topo.Arcs.size());
+  if ((options.MorphMethod == Method::ShapeSpace &&
+        options.MorphReconstruction == Reconstruction::LeastSquares) ||
+    this->RefineFromShapeSpace)
   {
     this->Stitching = std::make_unique<LeastSquaresStitching>(this->Topo, this->Anchored);
   }
   this->Paper = PaperReconstruction(options.CandidateBudget);
-  if (options.MorphMethod == Method::DeformationGradient)
+  if (options.MorphMethod == Method::DeformationGradient || options.MorphMethod == Method::Refined)
   {
-    this->Gradient.Setup(this->Topo, this->X0, this->X1, options.Weighting);
+    this->Gradient.Setup(this->Topo, this->X0, this->X1,
+      options.MorphMethod == Method::Refined ? options.Refinement.Weights : options.Weighting);
   }
   Report(progress, 1.0);
   this->Ready = true;
@@ -86,7 +90,8 @@ MorphFrame IsometricMorphCore::Evaluate(double t, const ProgressCallback& progre
   // The other methods need only the interpolated lengths (for the deviation
   // array), not the SLERP of every normal.
   ShapeSpacePoint s;
-  if (this->Opts.MorphMethod == Method::ShapeSpace)
+  const bool pull = this->Opts.MorphMethod == Method::Refined && this->Opts.Refinement.NormalWeight > 0.0;
+  if (this->Opts.MorphMethod == Method::ShapeSpace || pull || this->RefineFromShapeSpace)
   {
     s = this->Seg.Interpolate(t);
   }
@@ -96,9 +101,23 @@ MorphFrame IsometricMorphCore::Evaluate(double t, const ProgressCallback& progre
   }
   Report(progress, 0.3);
 
-  if (this->Opts.MorphMethod == Method::DeformationGradient)
+  if (this->Opts.MorphMethod == Method::DeformationGradient || this->Opts.MorphMethod == Method::Refined)
   {
-    this->Gradient.Evaluate(this->Topo, t, frame.Positions); // starts from the linear blend
+    if (this->RefineFromShapeSpace)
+    {
+      PlaceTriangleSoup(this->Topo, this->Tree_, this->ThirdPoints, s, this->Soup);
+      this->Stitching->Stitch(this->Topo, this->Soup, frame.Positions);
+    }
+    else
+    {
+      this->Gradient.Evaluate(this->Topo, t, frame.Positions); // starts from the linear blend
+    }
+    if (this->Opts.MorphMethod == Method::Refined)
+    {
+      Report(progress, 0.5);
+      RefineTowardShapeSpace(this->Topo, this->Gradient, s.Lengths, s.Normals, t,
+        this->Opts.Refinement, frame.Positions);
+    }
   }
   else if (this->Opts.MorphMethod == Method::ShapeSpace)
   {

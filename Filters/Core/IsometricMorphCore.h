@@ -7,6 +7,7 @@
 #define imorph_IsometricMorphCore_h
 
 #include "DeformationGradient.h"
+#include "IsometricRefinement.h"
 #include "LeastSquaresReconstruction.h"
 #include "PaperReconstruction.h"
 #include "RigidAlignment.h"
@@ -20,7 +21,9 @@ enum class Method
 {
   ShapeSpace,          ///< the paper's shape space with a chosen reconstruction
   Linear,              ///< linear blend of the aligned point coordinates (baseline)
-  DeformationGradient  ///< Xu et al. 2005: per-triangle R(t) S(t), Poisson solve
+  DeformationGradient, ///< Xu et al. 2005: per-triangle R(t) S(t), Poisson solve
+  Refined              ///< the deformation gradient refined toward the shape-space lengths
+                       ///< (from the exact shape space where the dual graph is a tree)
 };
 
 enum class Reconstruction
@@ -40,6 +43,8 @@ struct MorphOptions
   size_t CandidateBudget = PaperReconstruction::DefaultBudget;
   /// `DeformationGradient`: weights of the Poisson stitching.
   StitchWeights Weighting = StitchWeights::Cotangent;
+  /// `Refined`: iterations, normal pull and threads of the refinement.
+  RefinementOptions Refinement;
 };
 
 struct MorphFrame
@@ -90,6 +95,10 @@ private:
   PaperReconstruction Paper;
   TriangleSoup Soup;
   DeformationGradientMorph Gradient;
+  /// Refined on a mesh whose dual graph is a tree (a triangulated polygon):
+  /// start from the shape space, which is exact there (Theorem 3.1), so the
+  /// refinement has nothing to change.
+  bool RefineFromShapeSpace = false;
 };
 }
 

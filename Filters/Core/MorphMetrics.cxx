@@ -56,12 +56,21 @@ FrameMetrics MeasureFrame(
   const Eigen::VectorXd l = EdgeLengths(topo, x);
   const double den = lbar.squaredNorm();
   fm.RelativeRmsLengthError = den > 0.0 ? std::sqrt((l - lbar).squaredNorm() / den) : 0.0;
+  std::vector<double> relative;
+  relative.reserve(l.size());
   for (Eigen::Index e = 0; e < l.size(); ++e)
   {
     if (lbar[e] > 0.0)
     {
-      fm.MaxRelativeLengthError = std::max(fm.MaxRelativeLengthError, std::abs(l[e] - lbar[e]) / lbar[e]);
+      relative.push_back(std::abs(l[e] - lbar[e]) / lbar[e]);
+      fm.MaxRelativeLengthError = std::max(fm.MaxRelativeLengthError, relative.back());
     }
+  }
+  if (!relative.empty())
+  {
+    const auto at = relative.begin() + static_cast<std::ptrdiff_t>(relative.size() * 99 / 100);
+    std::nth_element(relative.begin(), at, relative.end());
+    fm.P99RelativeLengthError = *at;
   }
 
   const Points n0 = TriangleNormals(topo, x0);

@@ -14,6 +14,7 @@ struct FrameMetrics
 {
   double RelativeRmsLengthError = 0.0; ///< sqrt(sum (l - lbar)^2 / sum lbar^2)
   double MaxRelativeLengthError = 0.0; ///< max |l - lbar| / lbar
+  double P99RelativeLengthError = 0.0; ///< 99th percentile of |l - lbar| / lbar
   double MeanNormalAngle = 0.0;        ///< degrees, against the SLERP of the normals
   double MaxNormalAngle = 0.0;         ///< degrees
   double AreaDrift = 0.0;              ///< |A - Abar| / Abar

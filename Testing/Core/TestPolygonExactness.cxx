@@ -14,16 +14,21 @@ int main()
   const Points& x1 = strip.Target;
   const Triangles& cells = strip.Cells;
 
-  for (Reconstruction r : { Reconstruction::LeastSquares, Reconstruction::Paper })
+  // Both shape-space reconstructions, and the default refined morph (which
+  // starts from the shape space where the dual graph is a tree).
+  for (int variant = 0; variant < 3; ++variant)
   {
+    const Reconstruction r = variant == 1 ? Reconstruction::Paper : Reconstruction::LeastSquares;
     for (bool align : { true, false })
     {
       MorphOptions options;
       options.MorphReconstruction = r;
+      options.MorphMethod = variant == 2 ? Method::Refined : Method::ShapeSpace;
       options.Align = align;
       IsometricMorphCore core;
       core.Setup(x0, x1, cells, options);
-      const std::string name = std::string(test::Name(r)) + (align ? " aligned" : " unaligned");
+      const std::string name = std::string(variant == 2 ? "Refined" : test::Name(r)) +
+        (align ? " aligned" : " unaligned");
       test::Check(core.Tree().NumberOfComponents() == 1, name + ": the strip's dual graph is one tree");
       const Eigen::VectorXd l0 = EdgeLengths(core.Topology(), core.Source());
       const Eigen::VectorXd l1 = EdgeLengths(core.Topology(), core.AlignedTarget());

@@ -103,8 +103,16 @@ int main()
   if (deviation && spread)
   {
     Expect(deviation->GetRange()[1] > 0.0, "the horse is not exactly isometric: some deviation");
-    Expect(spread->GetRange()[1] > 0.0, "some spread of triangle copies");
   }
+  // The least-squares shape space spreads its triangle copies; the default
+  // (refined) morph has none.
+  vtkNew<vtkIsometricMorph> shapeSpace;
+  shapeSpace->SetInputData(0, horse0);
+  shapeSpace->SetTargetData(horse1);
+  shapeSpace->SetMethodToShapeSpace();
+  shapeSpace->Update();
+  vtkDataArray* copies = shapeSpace->GetOutput()->GetPointData()->GetArray("ReconstructionSpread");
+  Expect(copies && copies->GetRange()[1] > 0.0, "ShapeSpace: some spread of triangle copies");
 
   // No requested time: MorphTime is used.
   vtkNew<vtkIsometricMorph> plain;
@@ -116,6 +124,7 @@ int main()
   Expect(pt && pt->GetTuple1(0) == 0.25, "without a requested time MorphTime is used");
 
   // Paper reports its candidate counts.
+  plain->SetMethodToShapeSpace();
   plain->SetReconstructionToPaper();
   plain->Update();
   vtkDataArray* counts = plain->GetOutput()->GetFieldData()->GetArray("MaxCandidatesPerPoint");

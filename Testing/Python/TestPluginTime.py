@@ -49,6 +49,7 @@ keeper = GetTimeKeeper()
 expect(len(keeper.TimestepValues) == 21, "the time keeper sees 21 steps, got %d" % len(keeper.TimestepValues))
 
 # The settings are reachable by name from Python.
+morph.Method = "ShapeSpace"
 morph.Reconstruction = "Paper"
 morph.UpdatePipeline(0.5)
 expect(morph.GetDataInformation().GetNumberOfPoints() == 8431, "Paper reconstruction runs")
@@ -59,6 +60,11 @@ morph.Method = "DeformationGradient"
 morph.StitchingWeights = "Area"
 morph.UpdatePipeline(0.5)
 expect(morph.GetDataInformation().GetNumberOfPoints() == 8431, "DeformationGradient method runs")
+morph.Method = "Refined"
+morph.RefinementIterations = 2
+morph.NormalWeight = 0.1
+morph.UpdatePipeline(0.5)
+expect(morph.GetDataInformation().GetNumberOfPoints() == 8431, "Refined method runs with its settings")
 
 print("TestPluginTime: %s" % ("all checks passed" if not failures else "%d check(s) failed" % len(failures)))
 sys.exit(1 if failures else 0)

@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "IsometricRefinement.h"
+
+#include "Slerp.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <thread>
+#include <vector>
+
+namespace imorph
+{
+namespace
+{
+// Each triangle's fit is independent: split the triangles into contiguous
+// blocks, one per thread; the result does not depend on the split.
+template <typename F>
+void ForEachTriangle(int m, int threads, const F& f)
+{
+  const int n = std::max(1, std::min(threads, m / 4096 + 1));
+  if (n == 1)
+  {
+    f(0, m);
+    return;
+  }
+  std::vector<std::thread> pool;
+  for (int k = 0; k < n; ++k)
+  {
+    pool.emplace_back(f, static_cast<int>(static_cast<long long>(m) * k / n),
+      static_cast<int>(static_cast<long long>(m) * (k + 1) / n));
+  }
+  for (std::thread& th : pool)
+  {
+    th.join();
+  }
+}
+}
+
+void RefineTowardShapeSpace(const MeshTopology& topo, const DeformationGradientMorph& start,
+  const Eigen::VectorXd& lengths, const Points& normals, double t, const RefinementOptions& options,
+  Points& x)
+{
+  const int m = static_cast<int>(topo.Cells.size());
+  const int threads = options.Threads > 0
+    ? options.Threads
+    : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const bool pull = options.NormalWeight > 0.0 && normals.cols() == m;
+  Points edges(3, 3 * m);
+  for (int iteration = 0; iteration < options.Iterations; ++iteration)
+  {
+    ForEachTriangle(m, threads, [&](int begin, int end) {
+      for (int g = begin; g < end; ++g)
+      {
+        const Triangle& c = topo.Cells[g];
+        const auto& te = topo.TriangleEdges[g];
+        // Target: the planar triangle with the interpolated lengths, first
+        // point at the origin, first edge along x.
+        const double l0 = lengths[te[0]], l1 = lengths[te[1]], l2 = lengths[te[2]];
+        const double px = l0 > 0.0 ? (l0 * l0 + l2 * l2 - l1 * l1) / (2.0 * l0) : 0.0;
+        const double py = std::sqrt(std::max(0.0, l2 * l2 - px * px));
+        const Eigen::Vector2d target[3] = { { l0, 0.0 }, { px - l0, py }, { -px, -py } };
+        const Vec3 current[3] = { x.col(c[1]) - x.col(c[0]), x.col(c[2]) - x.col(c[1]),
+          x.col(c[0]) - x.col(c[2]) };
+        // The plane of the fit: the current triangle's, pulled toward the
+        // interpolated normal when asked.
+        const Vec3 nc = current[0].cross(-current[2]);
+        Vec3 n = UnitOr(nc, pull ? Vec3(normals.col(g)) : AnyPerpendicular(current[0]));
+        if (pull)
+        {
+          n = UnitOr(n + options.NormalWeight * normals.col(g), n);
+        }
+        const Vec3 u = UnitOr(current[0] - current[0].dot(n) * n, AnyPerpendicular(n));
+        const Vec3 v = n.cross(u);
+        // 2D Procrustes in that plane: the angle maximising sum c_k . R T_k.
+        double cosSum = 0.0, sinSum = 0.0;
+        for (int k = 0; k < 3; ++k)
+        {
+          const double cx = current[k].dot(u), cy = current[k].dot(v);
+          cosSum += target[k].x() * cx + target[k].y() * cy;
+          sinSum += target[k].x() * cy - target[k].y() * cx;
+        }
+        const double r = std::hypot(cosSum, sinSum);
+        const double co = r > 0.0 ? cosSum / r : 1.0, si = r > 0.0 ? sinSum / r : 0.0;
+        for (int k = 0; k < 3; ++k)
+        {
+          const double ex = co * target[k].x() - si * target[k].y();
+          const double ey = si * target[k].x() + co * target[k].y();
+          edges.col(3 * g + k) = ex * u + ey * v;
+        }
+      }
+    });
+    start.Stitcher().StitchEdges(topo, edges, x);
+    start.MoveCentroidsOntoLinearPath(t, x);
+  }
+}
+}

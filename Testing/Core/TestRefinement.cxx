@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The refined morph (the deformation gradient refined toward the shape-space
+// lengths): endpoints exact, a rigid motion stays rigid, the exact answer is
+// a fixed point, more iterations are more isometric, and a frame does not
+// depend on the frames computed before it.
+#include "TestHelpers.h"
+
+#include <Eigen/Geometry>
+
+using namespace imorph;
+
+namespace
+{
+MorphOptions Refined(int iterations, double normalWeight = 0.0)
+{
+  MorphOptions options;
+  options.MorphMethod = Method::Refined;
+  options.Refinement.Iterations = iterations;
+  options.Refinement.NormalWeight = normalWeight;
+  return options;
+}
+}
+
+int main()
+{
+  const PlyMesh horse = ReadPly(test::DataFile("horse-gallop-0001.ply"));
+  const PlyMesh gallop = ReadPly(test::DataFile("horse-gallop-0020.ply"));
+
+  // Endpoints, with and without the normal pull.
+  for (double w : { 0.0, 0.1 })
+  {
+    IsometricMorphCore core;
+    core.Setup(horse.X, gallop.X, horse.Cells, Refined(5, w));
+    const std::string name = "Refined (normal weight " + test::Num(w) + ")";
+    test::CheckAtMost(RelativeMaxDistance(core.Evaluate(0.0).Positions, core.Source()), 1e-9,
+      name + ": |S(0) - S0| / diagonal");
+    test::CheckAtMost(RelativeMaxDistance(core.Evaluate(1.0).Positions, core.AlignedTarget()), 1e-9,
+      name + ": |S(1) - aligned S1| / diagonal");
+  }
+
+  // A rigid motion stays isometric at every t.
+  const Eigen::Matrix3d rotation =
+    Eigen::AngleAxisd(2.1, Vec3(0.3, -0.5, 0.8).normalized()).toRotationMatrix();
+  const Points moved = (rotation * horse.X).colwise() + Vec3(3.0, -7.0, 11.0);
+  IsometricMorphCore rigid;
+  rigid.Setup(horse.X, moved, horse.Cells, Refined(5));
+  const Eigen::VectorXd l0 = EdgeLengths(rigid.Topology(), horse.X);
+  for (int k = 0; k <= 10; ++k)
+  {
+    const double t = k / 10.0;
+    test::CheckAtMost(test::MaxRelativeLengthDeviation(rigid.Topology(), rigid.Evaluate(t).Positions, l0),
+      1e-9, "Refined: rigid motion keeps lengths at t = " + test::Num(t));
+  }
+
+  // Fixed point: iterating from the exact answer of an isometric pair leaves it.
+  {
+    MorphOptions options = Refined(0);
+    IsometricMorphCore pair;
+    pair.Setup(horse.X, moved, horse.Cells, options);
+    DeformationGradientMorph start;
+    start.Setup(pair.Topology(), pair.Source(), pair.AlignedTarget(), StitchWeights::Uniform);
+    Points x = pair.Source();
+    RefinementOptions refine;
+    refine.Iterations = 10;
+    RefineTowardShapeSpace(pair.Topology(), start, l0, Points(), 0.5, refine, x);
+    test::CheckAtMost(RelativeMaxDistance(x, pair.Source()), 1e-9,
+      "10 iterations from the exact answer of a rigid pair stay there");
+  }
+
+  // More iterations, more isometric: the cactus over N = 0, 1, 3, 10.
+  const PlyMesh cactus0 = ReadPly(test::DataFile("cactus-0.ply"));
+  const PlyMesh cactus1 = ReadPly(test::DataFile("cactus-18.ply"));
+  double previous = INFINITY;
+  for (int n : { 0, 1, 3, 10 })
+  {
+    IsometricMorphCore core;
+    core.Setup(cactus0.X, cactus1.X, cactus0.Cells, Refined(n));
+    const double rms = MeasureFrame(core.Topology(), core.Source(), core.AlignedTarget(),
+      core.Evaluate(0.5).Positions, 0.5).RelativeRmsLengthError;
+    std::cout << "cactus, " << n << " iterations: relative RMS edge-length error " << rms << "\n";
+    test::Check(rms < previous, "cactus: error decreases at N = " + std::to_string(n) + " (" +
+        test::Num(rms) + " after " + test::Num(previous) + ")");
+    previous = rms;
+  }
+
+  // Determinism: t = 0.5 is the same whatever came before, and whatever the
+  // number of threads of the local step.
+  IsometricMorphCore a, b;
+  a.Setup(horse.X, gallop.X, horse.Cells, Refined(5));
+  MorphOptions oneThread = Refined(5);
+  oneThread.Refinement.Threads = 1;
+  b.Setup(horse.X, gallop.X, horse.Cells, oneThread);
+  a.Evaluate(0.2);
+  const Points afterLow = a.Evaluate(0.5).Positions;
+  a.Evaluate(0.9);
+  const Points afterHigh = a.Evaluate(0.5).Positions;
+  const Points single = b.Evaluate(0.5).Positions;
+  test::Check((afterLow.array() == afterHigh.array()).all(),
+    "t = 0.5 after t = 0.2 and after t = 0.9: bit-identical");
+  test::Check((afterLow.array() == single.array()).all(), "one thread or many: bit-identical");
+  return test::Finish("TestRefinement");
+}
