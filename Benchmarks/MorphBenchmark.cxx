@@ -156,10 +156,11 @@ int main(int argc, char* argv[])
   auto target = Read(targetFile);
   const long long triangles = source->GetNumberOfCells();
 
-  // The yardstick: the bare normals pass every user knows.
+  // The yardstick: the bare normals pass every user knows, timed between the
+  // frames as well as before them, so that both see the same machine (this
+  // kind of shared virtual machine drifts by tens of percent within a run).
   std::vector<double> normalsTimes;
-  for (int k = 0; k < 5; ++k)
-  {
+  auto timeNormals = [&]() {
     vtkNew<vtkPolyDataNormals> normals;
     normals->SetInputData(source);
     normals->SplittingOff();
@@ -167,8 +168,11 @@ int main(int argc, char* argv[])
     const auto t0 = Clock::now();
     normals->Update();
     normalsTimes.push_back(Seconds(t0));
+  };
+  for (int k = 0; k < 3; ++k)
+  {
+    timeNormals();
   }
-  const double normalsPass = Median(normalsTimes);
 
   vtkNew<vtkIsometricMorph> morph;
   morph->SetInputData(0, source);
@@ -213,8 +217,10 @@ int main(int argc, char* argv[])
     const auto t0 = Clock::now();
     morph->UpdateTimeStep((k + 0.5) / frames);
     times.push_back(Seconds(t0));
+    timeNormals();
   }
   const double frame = Median(times);
+  const double normalsPass = Median(normalsTimes);
 
   // Metrics against the same alignment the filter uses.
   const imorph::MeshTopology topo =

@@ -244,7 +244,7 @@ def write_report(rows, report_dir, command):
             if r["mesh"] != m:
                 continue
             lines.append("| %s | %d | %s | %s | %s | %s | %s | %s | %s | %s |" % (
-                m, r["triangles"], r["method"], r["solver"], fmt(r["setup_s"]),
+                m, r["triangles"], variant_label(r), r["solver"], fmt(r["setup_s"]),
                 fmt(r["setup_s"] / r["normals_s"], 3), fmt(r["frame_s"]),
                 fmt(r["frame_s"] / r["normals_s"], 3), fmt(r["peak_MB"]),
                 fmt(r["peak_MB"] * 1024 / r["triangles"], 3)))
