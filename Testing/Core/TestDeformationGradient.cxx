@@ -5,8 +5,6 @@
 #include "SyntheticMeshes.h"
 #include "TestHelpers.h"
 
-#include <Eigen/Geometry>
-
 using namespace imorph;
 
 namespace
@@ -25,9 +23,7 @@ int main()
   dg.MorphMethod = Method::DeformationGradient;
 
   // Rigid motion: every frame keeps S0's edge lengths.
-  const Eigen::Matrix3d rotation =
-    Eigen::AngleAxisd(2.1, Vec3(0.3, -0.5, 0.8).normalized()).toRotationMatrix();
-  const Points moved = (rotation * horse.X).colwise() + Vec3(3.0, -7.0, 11.0);
+  const Points moved = test::RigidlyMoved(horse.X);
   for (StitchWeights w : { StitchWeights::Cotangent, StitchWeights::Area, StitchWeights::Uniform })
   {
     MorphOptions options = dg;

@@ -8,6 +8,8 @@
 #include "MorphMetrics.h"
 #include "PlyMesh.h"
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <iostream>
 #include <string>
@@ -73,6 +75,15 @@ inline double MaxRelativeLengthDeviation(
     worst = std::max(worst, std::abs(l[e] - reference[e]) / std::max(reference[e], 1e-300));
   }
   return worst;
+}
+
+/// The same points after a fixed, generic rigid motion (a rotation by 2.1
+/// radians about a skew axis and a translation): the rigid-motion tests' pose.
+inline Points RigidlyMoved(const Points& x)
+{
+  const Eigen::Matrix3d rotation =
+    Eigen::AngleAxisd(2.1, Vec3(0.3, -0.5, 0.8).normalized()).toRotationMatrix();
+  return (rotation * x).colwise() + Vec3(3.0, -7.0, 11.0);
 }
 
 inline const char* Name(Reconstruction r)

@@ -5,8 +5,6 @@
 // depend on the frames computed before it.
 #include "TestHelpers.h"
 
-#include <Eigen/Geometry>
-
 using namespace imorph;
 
 namespace
@@ -39,9 +37,7 @@ int main()
   }
 
   // A rigid motion stays isometric at every t.
-  const Eigen::Matrix3d rotation =
-    Eigen::AngleAxisd(2.1, Vec3(0.3, -0.5, 0.8).normalized()).toRotationMatrix();
-  const Points moved = (rotation * horse.X).colwise() + Vec3(3.0, -7.0, 11.0);
+  const Points moved = test::RigidlyMoved(horse.X);
   IsometricMorphCore rigid;
   rigid.Setup(horse.X, moved, horse.Cells, Refined(5));
   const Eigen::VectorXd l0 = EdgeLengths(rigid.Topology(), horse.X);

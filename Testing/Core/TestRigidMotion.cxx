@@ -7,16 +7,12 @@
 // through thin triangles, measured at up to 4e-9, so Paper is held to 1e-8.
 #include "TestHelpers.h"
 
-#include <Eigen/Geometry>
-
 using namespace imorph;
 
 int main()
 {
   const PlyMesh horse = ReadPly(test::DataFile("horse-gallop-0001.ply"));
-  const Eigen::Matrix3d rotation =
-    Eigen::AngleAxisd(2.1, Vec3(0.3, -0.5, 0.8).normalized()).toRotationMatrix();
-  const Points moved = (rotation * horse.X).colwise() + Vec3(3.0, -7.0, 11.0);
+  const Points moved = test::RigidlyMoved(horse.X);
   for (Reconstruction r : { Reconstruction::LeastSquares, Reconstruction::Paper })
   {
     MorphOptions options;
