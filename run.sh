@@ -4,6 +4,7 @@
 #   ./run.sh test    install what is missing, build, run every test (ctest under xvfb-run)
 #   ./run.sh bench   install what is missing, build, benchmark on ../shared/data into out/bench/
 #   ./run.sh baselines  regenerate the baseline images (look at each one before committing)
+#   ./run.sh sanitize   the core's tests and fuzzer under AddressSanitizer and UndefinedBehaviorSanitizer
 #   ./run.sh build   install what is missing and build only
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -96,6 +97,20 @@ baselines() {
   echo "== wrote $n baselines into $dir; look at each before committing (git diff --stat $dir)"
 }
 
+# The VTK-free core, its tests and the seeded fuzzer built with
+# AddressSanitizer and UndefinedBehaviorSanitizer (a separate build tree).
+sanitize() {
+  setup
+  local dir=$ROOT/build-sanitize
+  if [ ! -f "$dir/build.ninja" ]; then
+    cmake -S "$ROOT/Testing/Fuzz" -B "$dir" -G Ninja >"$ROOT/.sanitize.log" 2>&1 ||
+      { cat "$ROOT/.sanitize.log"; exit 1; }
+  fi
+  echo "== building the sanitizer build"
+  cmake --build "$dir" -j "$JOBS" >"$ROOT/.sanitize.log" 2>&1 || { tail -50 "$ROOT/.sanitize.log"; exit 1; }
+  (cd "$dir" && ctest --output-on-failure -j 2)
+}
+
 bench() {
   build
   # One process per mesh and method; the report and plots are regenerated in
@@ -109,6 +124,7 @@ case "${1:-}" in
   test) run_tests ;;
   bench) bench ;;
   baselines) baselines ;;
+  sanitize) sanitize ;;
   build) build ;;
-  *) sed -n '2,7p' "$0"; exit 2 ;;
+  *) sed -n '2,8p' "$0"; exit 2 ;;
 esac

@@ -1,0 +1,32 @@
+# The sanitizer build: the VTK-free core, its tests and the fuzzer, with
+# AddressSanitizer and UndefinedBehaviorSanitizer, without VTK or ParaView.
+# Configured by `./run.sh sanitize` as its own project:
+#   cmake -S Testing/Fuzz -B build-sanitize && cmake --build build-sanitize && ctest
+cmake_minimum_required(VERSION 3.16)
+project(IsometricMorphSanitize CXX)
+set(CMAKE_CXX_STANDARD 17)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.70 REQUIRED)
+enable_testing()
+set(root "${CMAKE_CURRENT_SOURCE_DIR}/../..")
+set(sanitize -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+add_compile_options(-O1 -g ${sanitize})
+add_link_options(${sanitize})
+# The core exactly as the product builds it, but without CHOLMOD (its BLAS
+# is not instrumented): Eigen's SimplicialLDLT is the other supported solver.
+set(ISOMETRICMORPH_USE_CHOLMOD OFF CACHE BOOL "" FORCE)
+add_subdirectory("${root}/Filters/Core" core)
+
+add_executable(FuzzCore FuzzCore.cxx)
+target_link_libraries(FuzzCore PRIVATE IsometricMorphCore)
+add_test(NAME Sanitize.FuzzCore COMMAND FuzzCore 4000 1)
+set_tests_properties(Sanitize.FuzzCore PROPERTIES PASS_REGULAR_EXPRESSION "0 wrong outputs, 0 crashes")
+
+foreach (test IN ITEMS TestDeformationGradient TestEndpoints TestPolygonExactness TestRefinement
+    TestRigidMotion TestSkeletonSynthetic TestSlerp)
+  add_executable(${test} "${root}/Testing/Core/${test}.cxx")
+  target_link_libraries(${test} PRIVATE IsometricMorphCore)
+  target_include_directories(${test} PRIVATE "${root}/Testing/Core")
+  target_compile_definitions(${test} PRIVATE ISOMETRICMORPH_DATA_DIR="${root}/Data")
+  add_test(NAME Sanitize.${test} COMMAND ${test})
+endforeach ()
