@@ -77,7 +77,10 @@ demo() {
 run_tests() {
   build
   cd "$BUILD"
-  xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure -j 2
+  # A rendering test now and then loses its X connection to Xvfb at start-up
+  # ("bad X server connection", seen about once in twenty runs, never twice in
+  # a row): one rerun of a failed test, so a real failure still fails.
+  xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure -j 2 --repeat until-pass:2
 }
 
 # Regenerate every baseline image from the current build. Only after looking

@@ -290,12 +290,29 @@ int vtkIsometricMorph::RequestData(vtkInformation* vtkNotUsed(request),
                   << "(Input) and the target pose (Target)");
     return 1;
   }
+  for (int port = 0; port < 2; ++port)
+  {
+    vtkPolyData* pose = port == 0 ? source : target;
+    if (pose->GetNumberOfPoints() == 0 || pose->GetNumberOfCells() == 0)
+    {
+      vtkErrorMacro(<< PortName(port) << " is empty (" << pose->GetNumberOfPoints() << " points, "
+                    << pose->GetNumberOfCells() << " cells)");
+      return 1;
+    }
+  }
 
   double t = this->MorphTime;
   if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
   {
     t = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
   }
+  if (!std::isfinite(t))
+  {
+    vtkErrorMacro(<< "the requested time " << t << " is not finite; the morph parameter must be a"
+                  << " number in [0, 1]");
+    return 1;
+  }
+  // No extrapolation: outside [0, 1] the morph holds its end poses.
   t = std::min(1.0, std::max(0.0, t));
 
   // Rebuild the per-input state only when an input or a setup setting changed.

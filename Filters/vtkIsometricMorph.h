@@ -37,7 +37,9 @@
  * Time: the filter reports TIME_STEPS (NumberOfTimeSteps values evenly spaced
  * on [0, 1]) and TIME_RANGE [0, 1], so ParaView's animation plays the morph.
  * The requested time (UPDATE_TIME_STEP) is the morph parameter t; without a
- * requested time, MorphTime is used. t is clamped to [0, 1]. The inputs are
+ * requested time, MorphTime is used. t is clamped to [0, 1] (no
+ * extrapolation: the morph holds its end poses); a requested time that is
+ * not finite is an error. The inputs are
  * treated as static: the filter does not forward its requested time to them
  * (a temporal input delivers whatever it delivers without a time request).
  *
@@ -50,7 +52,22 @@
  * strips and other polygons are rejected) or line skeletons without cycles,
  * with identical connectivity; a mix of triangles and lines is rejected.
  * Bad input gives an error naming the input and the offending point or cell,
- * and an empty output.
+ * and an empty output: a missing or empty input, different point counts,
+ * different cells or cell order, polygons other than triangles, strips,
+ * NaN or infinite coordinates, a requested time that is not finite.
+ *
+ * Valid but hard meshes have defined results. Boundaries need nothing
+ * special. Edges with three or more triangles give no dual arcs, so the
+ * dual graph may fall into several components: each is rooted at its
+ * lowest-numbered triangle and placed on its own; a point shared by several
+ * components gets rows (or candidates) from each. Separate connected pieces
+ * are each anchored (or their centroid moved) onto their linear path, none
+ * lost. Zero-area triangles take their normal from the other pose (or +z)
+ * and never produce NaN; duplicate points and duplicate triangles are
+ * morphed like any other. Normals turning by nearly 180 degrees interpolate
+ * about one of the triangle's edges. Two identical poses give a constant
+ * morph. The inputs are never modified, and the same inputs always give
+ * bit-identical output (no state carries over between frames).
  *
  * @sa vtkTemporalInterpolator (the linear blend this filter improves on)
  */

@@ -1,12 +1,14 @@
 # VTK-level tests of vtkIsometricMorph (no rendering).
 set(vtk_tests
+  TestHardCases
   TestMorphBadInput
   TestMorphTimeSteps
   TestSkeletonMorph)
 foreach (test IN LISTS vtk_tests)
   add_executable(${test} ${test}.cxx)
   target_link_libraries(${test} PRIVATE
-    IsometricMorph::IsometricMorphFilters VTK::IOPLY VTK::IOXML VTK::CommonExecutionModel VTK::CommonDataModel)
+    IsometricMorph::IsometricMorphFilters VTK::IOPLY VTK::IOXML VTK::FiltersCore VTK::FiltersGeneral VTK::CommonTransforms
+    VTK::CommonExecutionModel VTK::CommonDataModel)
   target_compile_definitions(${test} PRIVATE ISOMETRICMORPH_DATA_DIR="${ISOMETRICMORPH_DATA_DIR}")
   vtk_module_autoinit(TARGETS ${test} MODULES VTK::IOPLY VTK::IOXML)
   add_test(NAME Filter.${test} COMMAND ${test})

@@ -99,6 +99,29 @@ int main()
   nan->GetPoints()->SetPoint(42, std::nan(""), 0.0, 0.0);
   ExpectError("non-finite point", horse0, nan, "target pose point 42 has a non-finite coordinate");
 
+  // An infinite coordinate in the source.
+  auto inf = Copy(horse0);
+  inf->GetPoints()->SetPoint(7, 0.0, INFINITY, 0.0);
+  ExpectError("infinite point", inf, horse1, "source pose point 7 has a non-finite coordinate");
+
+  // Empty inputs.
+  vtkNew<vtkPolyData> empty;
+  ExpectError("empty source", empty, horse1, "Input (port 0, source pose) is empty (0 points, 0 cells)");
+  ExpectError("empty target", horse0, empty, "Target (port 1, target pose) is empty (0 points, 0 cells)");
+
+  // A requested time that is not finite.
+  {
+    vtkNew<vtkIsometricMorph> morph;
+    vtkNew<ErrorCapture> errors;
+    morph->AddObserver(vtkCommand::ErrorEvent, errors);
+    morph->SetInputData(0, horse0);
+    morph->SetTargetData(horse1);
+    morph->UpdateTimeStep(std::nan(""));
+    Expect(errors->Message.find("the requested time nan is not finite") != std::string::npos,
+      "non-finite time: expected an error naming it, got '" + errors->Message + "'");
+    Expect(morph->GetOutput()->GetNumberOfPoints() == 0, "non-finite time: empty output");
+  }
+
   // After errors, good input works again with the same filter object.
   vtkNew<vtkIsometricMorph> morph;
   morph->SetInputData(0, horse0);

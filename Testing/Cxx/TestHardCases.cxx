@@ -1,0 +1,220 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Valid but hard inputs get well-defined results (documented in
+// vtkIsometricMorph.h): a real non-manifold mesh with duplicate faces (the
+// camel), several components, degenerate triangles and duplicate points,
+// duplicate triangles, identical poses, a mirrored target (normals turning by
+// nearly 180 degrees), extrapolation; the inputs are never modified and the
+// same inputs give bit-identical output.
+#include "MorphTestUtilities.h"
+#include "vtkIsometricMorph.h"
+
+#include "vtkAppendPolyData.h"
+#include "vtkCellArray.h"
+#include "vtkIdList.h"
+#include "vtkInformation.h"
+#include "vtkMath.h"
+#include "vtkPoints.h"
+#include "vtkTransform.h"
+#include "vtkTransformPolyDataFilter.h"
+
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+namespace
+{
+vtkSmartPointer<vtkPolyData> Copy(vtkPolyData* pd)
+{
+  auto c = vtkSmartPointer<vtkPolyData>::New();
+  c->DeepCopy(pd);
+  return c;
+}
+
+vtkSmartPointer<vtkPolyData> Morph(vtkPolyData* a, vtkPolyData* b, double t)
+{
+  vtkNew<vtkIsometricMorph> morph;
+  morph->SetInputData(0, a);
+  morph->SetTargetData(b);
+  morph->UpdateTimeStep(t);
+  return Copy(morph->GetOutput());
+}
+
+bool Finite(vtkPolyData* pd)
+{
+  for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    pd->GetPoint(i, p);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    {
+      return false;
+    }
+  }
+  return pd->GetNumberOfPoints() > 0;
+}
+
+// Relative RMS error of the edges of cells [first, last) of `x` against the
+// linear blend of the lengths in `a` and `b` at t (cell edges counted once
+// per cell, which weighs interior edges twice, the same way for every mesh).
+double RmsError(vtkPolyData* x, vtkPolyData* a, vtkPolyData* b, double t, vtkIdType first = 0,
+  vtkIdType last = -1)
+{
+  last = last < 0 ? x->GetNumberOfCells() : last;
+  double num = 0.0, den = 0.0;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = first; c < last; ++c)
+  {
+    x->GetCellPoints(c, ids);
+    for (int k = 0; k < 3; ++k)
+    {
+      const vtkIdType i = ids->GetId(k), j = ids->GetId((k + 1) % 3);
+      double p[3], q[3];
+      auto len = [&](vtkPolyData* pd) {
+        pd->GetPoint(i, p);
+        pd->GetPoint(j, q);
+        return std::sqrt(vtkMath::Distance2BetweenPoints(p, q));
+      };
+      const double target = (1.0 - t) * len(a) + t * len(b);
+      const double l = len(x);
+      num += (l - target) * (l - target);
+      den += target * target;
+    }
+  }
+  return std::sqrt(num / den);
+}
+
+bool SameBits(vtkPolyData* a, vtkPolyData* b)
+{
+  if (a->GetNumberOfPoints() != b->GetNumberOfPoints())
+  {
+    return false;
+  }
+  for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
+  {
+    double p[3], q[3];
+    a->GetPoint(i, p);
+    b->GetPoint(i, q);
+    if (std::memcmp(p, q, sizeof(p)) != 0)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+vtkSmartPointer<vtkPolyData> Moved(vtkPolyData* pd, double dx)
+{
+  vtkNew<vtkTransform> shift;
+  shift->Translate(dx, 0.0, 0.0);
+  vtkNew<vtkTransformPolyDataFilter> f;
+  f->SetInputData(pd);
+  f->SetTransform(shift);
+  f->Update();
+  return Copy(f->GetOutput());
+}
+}
+
+int main()
+{
+  auto horse0 = ReadPose("horse-gallop-0001.ply"), horse1 = ReadPose("horse-gallop-0020.ply");
+  auto hand0 = ReadPose("hand-0.ply"), hand1 = ReadPose("hand-20.ply");
+  auto camel0 = ReadPose("camel-01.ply"), camel1 = ReadPose("camel-02.ply");
+
+  // The camel: 26 non-manifold edges, 14 duplicate faces, 5 boundary edges. It
+  // morphs, no worse than the horse. The error is measured against the
+  // aligned target, as the filter gives S(1).
+  auto camelEnd = Morph(camel0, camel1, 1.0);
+  auto camelMid = Morph(camel0, camel1, 0.5);
+  auto horseEnd = Morph(horse0, horse1, 1.0);
+  auto horseMid = Morph(horse0, horse1, 0.5);
+  const double camelRms = RmsError(camelMid, camel0, camelEnd, 0.5);
+  const double horseRms = RmsError(horseMid, horse0, horseEnd, 0.5);
+  std::cout << "camel RMS edge error " << camelRms << ", horse " << horseRms << "\n";
+  Expect(Finite(camelMid), "camel: finite points");
+  Expect(camelRms <= horseRms, "camel morphs no worse than the horse");
+
+  // Several components: the hand and, beside it, the horse, in one input.
+  const double handRms = RmsError(Morph(hand0, hand1, 0.5), hand0, Morph(hand0, hand1, 1.0), 0.5);
+  vtkNew<vtkAppendPolyData> both0, both1;
+  both0->AddInputData(hand0);
+  both0->AddInputData(Moved(horse0, 5.0));
+  both1->AddInputData(hand1);
+  both1->AddInputData(Moved(horse1, 5.0));
+  both0->Update();
+  both1->Update();
+  auto bothMid = Morph(both0->GetOutput(), both1->GetOutput(), 0.5);
+  auto bothEnd = Morph(both0->GetOutput(), both1->GetOutput(), 1.0);
+  Expect(Finite(bothMid), "two components: finite points");
+  const vtkIdType handCells = hand0->GetNumberOfCells();
+  const double handPart = RmsError(bothMid, both0->GetOutput(), bothEnd, 0.5, 0, handCells);
+  const double horsePart = RmsError(bothMid, both0->GetOutput(), bothEnd, 0.5, handCells);
+  std::cout << "components: hand " << handPart << " (alone " << handRms << "), horse " << horsePart
+            << " (alone " << horseRms << ")\n";
+  Expect(handPart <= 1.5 * handRms + 1e-12 && horsePart <= 1.5 * horseRms + 1e-12,
+    "each component within the error bound of the clean mesh");
+
+  // Degenerate triangles and duplicate points: a copy of point 0 and a
+  // zero-area triangle on it, and a duplicate of triangle 5.
+  auto dirty0 = Copy(hand0), dirty1 = Copy(hand1);
+  for (vtkPolyData* pd : { dirty0.Get(), dirty1.Get() })
+  {
+    double p[3];
+    pd->GetPoint(0, p);
+    const vtkIdType dup = pd->GetPoints()->InsertNextPoint(p);
+    vtkNew<vtkIdList> ids;
+    pd->GetCellPoints(0, ids);
+    const vtkIdType degenerate[3] = { 0, ids->GetId(1), dup };
+    pd->GetCellPoints(5, ids);
+    const vtkIdType again[3] = { ids->GetId(0), ids->GetId(1), ids->GetId(2) };
+    vtkNew<vtkCellArray> polys;
+    polys->DeepCopy(pd->GetPolys());
+    polys->InsertNextCell(3, degenerate);
+    polys->InsertNextCell(3, again);
+    pd->SetPolys(polys);
+  }
+  auto dirtyMid = Morph(dirty0, dirty1, 0.5);
+  const double dirtyRms =
+    RmsError(dirtyMid, dirty0, Morph(dirty0, dirty1, 1.0), 0.5, 0, handCells);
+  std::cout << "degenerate + duplicate: " << dirtyRms << " (clean " << handRms << ")\n";
+  Expect(Finite(dirtyMid), "degenerate triangle, duplicate point and triangle: finite points");
+  Expect(dirtyRms <= 1.5 * handRms, "degenerate triangle, duplicate point and triangle: clean error bound");
+
+  // Identical poses: the morph is constant.
+  for (double t : { 0.3, 0.8 })
+  {
+    auto same = Morph(hand0, hand0, t);
+    double worst = 0.0;
+    for (vtkIdType i = 0; i < same->GetNumberOfPoints(); ++i)
+    {
+      double p[3], q[3];
+      same->GetPoint(i, p);
+      hand0->GetPoint(i, q);
+      worst = std::max(worst, std::sqrt(vtkMath::Distance2BetweenPoints(p, q)));
+    }
+    Expect(worst < 1e-6 * hand0->GetLength(), "identical poses: constant morph at t = " + std::to_string(t));
+  }
+
+  // A mirrored target: alignment cannot reflect, so normals turn by nearly
+  // 180 degrees. Finite, and still a mesh of the right size.
+  vtkNew<vtkTransform> mirror;
+  mirror->Scale(1.0, 1.0, -1.0);
+  vtkNew<vtkTransformPolyDataFilter> mirrored;
+  mirrored->SetInputData(hand1);
+  mirrored->SetTransform(mirror);
+  mirrored->Update();
+  auto flipped = Morph(hand0, mirrored->GetOutput(), 0.5);
+  Expect(Finite(flipped) && flipped->GetNumberOfPoints() == hand0->GetNumberOfPoints(),
+    "mirrored target: finite points");
+
+  // Extrapolation is clamped: t = 1.7 holds S(1), t = -0.4 holds S(0).
+  Expect(SameBits(Morph(hand0, hand1, 1.7), Morph(hand0, hand1, 1.0)), "t = 1.7 gives S(1)");
+  Expect(SameBits(Morph(hand0, hand1, -0.4), Morph(hand0, hand1, 0.0)), "t = -0.4 gives S(0)");
+
+  // The inputs are untouched, and the same inputs give bit-identical output.
+  auto before0 = Copy(horse0), before1 = Copy(horse1);
+  auto first = Morph(horse0, horse1, 0.35);
+  auto second = Morph(horse0, horse1, 0.35);
+  Expect(SameBits(horse0, before0) && SameBits(horse1, before1), "inputs untouched");
+  Expect(SameBits(first, second), "bit-identical output for the same inputs");
+  return TestResult("TestHardCases");
+}
