@@ -153,6 +153,43 @@ int main()
   Expect(handPart <= 1.5 * handRms + 1e-12 && horsePart <= 1.5 * horseRms + 1e-12,
     "each component within the error bound of the clean mesh");
 
+  // A non-manifold vertex: a second copy of the hand that shares only its
+  // point 0 with the first (a bow-tie through that point).
+  auto bowtie0 = vtkSmartPointer<vtkPolyData>::New(), bowtie1 = vtkSmartPointer<vtkPolyData>::New();
+  for (auto [out, in] : { std::make_pair(bowtie0.Get(), hand0.Get()), std::make_pair(bowtie1.Get(), hand1.Get()) })
+  {
+    const vtkIdType n = in->GetNumberOfPoints();
+    vtkNew<vtkPoints> points;
+    points->DeepCopy(in->GetPoints());
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      points->InsertNextPoint(in->GetPoint(i));
+    }
+    vtkNew<vtkCellArray> polys;
+    vtkNew<vtkIdList> ids;
+    for (int copy = 0; copy < 2; ++copy)
+    {
+      for (vtkIdType c = 0; c < in->GetNumberOfCells(); ++c)
+      {
+        in->GetCellPoints(c, ids);
+        vtkIdType tri[3];
+        for (int k = 0; k < 3; ++k)
+        {
+          const vtkIdType v = ids->GetId(k);
+          tri[k] = copy == 0 || v == 0 ? v : v + n;
+        }
+        polys->InsertNextCell(3, tri);
+      }
+    }
+    out->SetPoints(points);
+    out->SetPolys(polys);
+  }
+  auto bowtieMid = Morph(bowtie0, bowtie1, 0.5);
+  const double bowtieRms = RmsError(bowtieMid, bowtie0, Morph(bowtie0, bowtie1, 1.0), 0.5);
+  std::cout << "non-manifold vertex: " << bowtieRms << " (clean " << handRms << ")\n";
+  Expect(Finite(bowtieMid), "non-manifold vertex: finite points");
+  Expect(bowtieRms <= 1.5 * handRms, "non-manifold vertex: clean error bound");
+
   // Degenerate triangles and duplicate points: a copy of point 0 and a
   // zero-area triangle on it, and a duplicate of triangle 5.
   auto dirty0 = Copy(hand0), dirty1 = Copy(hand1);

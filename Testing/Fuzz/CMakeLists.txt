@@ -22,7 +22,8 @@ target_link_libraries(FuzzCore PRIVATE IsometricMorphCore)
 add_test(NAME Sanitize.FuzzCore COMMAND FuzzCore 4000 1)
 set_tests_properties(Sanitize.FuzzCore PROPERTIES PASS_REGULAR_EXPRESSION "0 wrong outputs, 0 crashes")
 
-foreach (test IN ITEMS TestDeformationGradient TestEndpoints TestPolygonExactness TestRefinement
+foreach (test IN ITEMS TestDeformationGradient TestEndpoints TestPaperCandidatesFaithful
+    TestPolygonExactness TestRefinement
     TestRigidMotion TestSkeletonSynthetic TestSlerp)
   add_executable(${test} "${root}/Testing/Core/${test}.cxx")
   target_link_libraries(${test} PRIVATE IsometricMorphCore)

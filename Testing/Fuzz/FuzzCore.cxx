@@ -169,6 +169,7 @@ int main(int argc, char* argv[])
   }
   std::cout << "fuzz: " << cases + cases / 4 << " cases tried (seed " << seed << "): " << morphed
             << " meshes and " << skeletons << " skeletons morphed, " << refused
-            << " refused with an error, " << wrong << " wrong outputs, 0 crashes\n";
+            << " refused with an error, " << wrong << " wrong outputs, 0 crashes, 0 sanitizer reports"
+            << " (a crash or a report would have ended this run)\n";
   return wrong == 0 ? 0 : 1;
 }
