@@ -10,6 +10,7 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
+#include <cstring>
 #include <iostream>
 #include <string>
 
@@ -52,6 +53,35 @@ inline int TestResult(const char* name)
   }
   std::cout << name << ": all checks passed\n";
   return 0;
+}
+
+/// A deep copy, to compare an input before and after.
+inline vtkSmartPointer<vtkPolyData> DeepCopyOf(vtkPolyData* pd)
+{
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->DeepCopy(pd);
+  return copy;
+}
+
+/// Same point count and bitwise-equal coordinates (so a NaN planted on
+/// purpose compares equal to itself).
+inline bool SamePointsBitwise(vtkPolyData* a, vtkPolyData* b)
+{
+  if (a->GetNumberOfPoints() != b->GetNumberOfPoints())
+  {
+    return false;
+  }
+  for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
+  {
+    double p[3], q[3];
+    a->GetPoint(i, p);
+    b->GetPoint(i, q);
+    if (std::memcmp(p, q, sizeof(p)) != 0)
+    {
+      return false;
+    }
+  }
+  return true;
 }
 
 inline vtkSmartPointer<vtkPolyData> ReadPose(const std::string& file)

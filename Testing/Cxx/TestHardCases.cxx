@@ -25,9 +25,7 @@ namespace
 {
 vtkSmartPointer<vtkPolyData> Copy(vtkPolyData* pd)
 {
-  auto c = vtkSmartPointer<vtkPolyData>::New();
-  c->DeepCopy(pd);
-  return c;
+  return DeepCopyOf(pd);
 }
 
 vtkSmartPointer<vtkPolyData> Morph(vtkPolyData* a, vtkPolyData* b, double t)
@@ -85,21 +83,7 @@ double RmsError(vtkPolyData* x, vtkPolyData* a, vtkPolyData* b, double t, vtkIdT
 
 bool SameBits(vtkPolyData* a, vtkPolyData* b)
 {
-  if (a->GetNumberOfPoints() != b->GetNumberOfPoints())
-  {
-    return false;
-  }
-  for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
-  {
-    double p[3], q[3];
-    a->GetPoint(i, p);
-    b->GetPoint(i, q);
-    if (std::memcmp(p, q, sizeof(p)) != 0)
-    {
-      return false;
-    }
-  }
-  return true;
+  return SamePointsBitwise(a, b);
 }
 
 vtkSmartPointer<vtkPolyData> Moved(vtkPolyData* pd, double dx)

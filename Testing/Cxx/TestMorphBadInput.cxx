@@ -15,29 +15,12 @@ namespace
 {
 vtkSmartPointer<vtkPolyData> Copy(vtkPolyData* pd)
 {
-  auto copy = vtkSmartPointer<vtkPolyData>::New();
-  copy->DeepCopy(pd);
-  return copy;
+  return DeepCopyOf(pd);
 }
 
 bool SamePoints(vtkPolyData* a, vtkPolyData* b)
 {
-  if (a->GetNumberOfPoints() != b->GetNumberOfPoints())
-  {
-    return false;
-  }
-  for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
-  {
-    double p[3], q[3];
-    a->GetPoint(i, p);
-    b->GetPoint(i, q);
-    // Bitwise, so that a NaN planted on purpose compares equal to itself.
-    if (std::memcmp(p, q, sizeof(p)) != 0)
-    {
-      return false;
-    }
-  }
-  return a->GetNumberOfCells() == b->GetNumberOfCells();
+  return SamePointsBitwise(a, b) && a->GetNumberOfCells() == b->GetNumberOfCells();
 }
 
 // Runs the morph on (source, target) and checks the error text and the empty output.
