@@ -74,12 +74,21 @@ std::vector<double> StitchingWeights(const MeshTopology& topo, const Points& x0,
 void DeformationGradientMorph::Setup(
   const MeshTopology& topo, const Points& x0, const Points& x1, StitchWeights weights, bool unwrap)
 {
-  this->X0 = x0;
-  this->X1 = x1;
   const int m = static_cast<int>(topo.Cells.size());
   const int n = topo.NumberOfPoints;
-  this->Omega.setZero(3, m);
-  this->Stretch.assign(m, Eigen::Matrix3d::Identity());
+  // Per half-edge the edge in S0 and S times it (S = I for a degenerate
+  // triangle); per triangle its rotation vector, unwrapped below.
+  this->Edge0.resize(3, 3 * m);
+  for (int g = 0; g < m; ++g)
+  {
+    const Triangle& c = topo.Cells[g];
+    for (int k = 0; k < 3; ++k)
+    {
+      this->Edge0.col(3 * g + k) = x0.col(c[(k + 1) % 3]) - x0.col(c[k]);
+    }
+  }
+  this->StretchedEdge0 = this->Edge0;
+  Points omega = Points::Zero(3, m);
   Eigen::VectorXd angle = Eigen::VectorXd::Zero(m);
   for (int g = 0; g < m; ++g)
   {
@@ -96,10 +105,15 @@ void DeformationGradientMorph::Setup(
       d(2, 2) = -1.0;
     }
     const Eigen::Matrix3d r = svd.matrixU() * d * svd.matrixV().transpose();
-    this->Stretch[g] = svd.matrixV() * d * svd.singularValues().asDiagonal() * svd.matrixV().transpose();
+    const Eigen::Matrix3d stretch =
+      svd.matrixV() * d * svd.singularValues().asDiagonal() * svd.matrixV().transpose();
+    for (int k = 0; k < 3; ++k)
+    {
+      this->StretchedEdge0.col(3 * g + k) = stretch * this->Edge0.col(3 * g + k);
+    }
     const Eigen::AngleAxisd aa(r);
     angle[g] = aa.angle();
-    this->Omega.col(g) = aa.angle() * aa.axis();
+    omega.col(g) = aa.angle() * aa.axis();
   }
 
   // Unwrap rotations near pi: breadth first over the dual graph from each
@@ -138,11 +152,11 @@ void DeformationGradientMorph::Setup(
         seen[g] = true;
         if (unwrap && angle[g] > UnwrapAngle)
         {
-          const Vec3 w = this->Omega.col(g);
+          const Vec3 w = omega.col(g);
           const Vec3 other = w - 2.0 * M_PI * w / angle[g];
-          if ((other - this->Omega.col(f)).squaredNorm() < (w - this->Omega.col(f)).squaredNorm())
+          if ((other - omega.col(f)).squaredNorm() < (w - omega.col(f)).squaredNorm())
           {
-            this->Omega.col(g) = other;
+            omega.col(g) = other;
           }
         }
         queue.push_back(g);
@@ -154,45 +168,24 @@ void DeformationGradientMorph::Setup(
   this->Angle.resize(m);
   for (int g = 0; g < m; ++g)
   {
-    this->Angle[g] = this->Omega.col(g).norm();
-    this->Axis.col(g) = this->Angle[g] > 0.0 ? Vec3(this->Omega.col(g) / this->Angle[g]) : Vec3::UnitZ();
+    this->Angle[g] = omega.col(g).norm();
+    this->Axis.col(g) = this->Angle[g] > 0.0 ? Vec3(omega.col(g) / this->Angle[g]) : Vec3::UnitZ();
   }
-  this->Edge0.resize(3, 3 * m);
-  this->StretchedEdge0.resize(3, 3 * m);
-  for (int g = 0; g < m; ++g)
-  {
-    const Triangle& c = topo.Cells[g];
-    for (int k = 0; k < 3; ++k)
-    {
-      const Vec3 e = x0.col(c[(k + 1) % 3]) - x0.col(c[k]);
-      this->Edge0.col(3 * g + k) = e;
-      this->StretchedEdge0.col(3 * g + k) = this->Stretch[g] * e;
-    }
-  }
-  this->Stretch.clear();
-  this->Stretch.shrink_to_fit();
 
   // Pieces of the vertex graph: one pinned point each, centroids on their
   // linear path.
-  DisjointSets pieces(n);
-  for (const auto& e : topo.Edges)
-  {
-    pieces.Union(e[0], e[1]);
-  }
-  this->Piece.assign(n, -1);
-  this->Pinned.clear();
-  std::vector<int> pieceOfRoot(n, -1);
+  int np = 0;
+  this->Piece = topo.ConnectedPieces(np);
+  std::vector<bool> anchored(n, false); // the first point of each piece is pinned
+  std::vector<bool> pinned(np, false);
   for (int v = 0; v < n; ++v)
   {
-    const int r = pieces.Find(v);
-    if (pieceOfRoot[r] < 0)
+    if (!pinned[this->Piece[v]])
     {
-      pieceOfRoot[r] = static_cast<int>(this->Pinned.size());
-      this->Pinned.push_back(v);
+      pinned[this->Piece[v]] = true;
+      anchored[v] = true;
     }
-    this->Piece[v] = pieceOfRoot[r];
   }
-  const int np = static_cast<int>(this->Pinned.size());
   this->Centroid0.setZero(3, np);
   this->Centroid1.setZero(3, np);
   this->PieceSize.setZero(np);
@@ -206,11 +199,6 @@ void DeformationGradientMorph::Setup(
   {
     this->Centroid0.col(p) /= this->PieceSize[p];
     this->Centroid1.col(p) /= this->PieceSize[p];
-  }
-  std::vector<bool> anchored(n, false);
-  for (int v : this->Pinned)
-  {
-    anchored[v] = true;
   }
   this->Stitching = std::make_unique<LeastSquaresStitching>(topo, anchored, StitchingWeights(topo, x0, weights));
 }

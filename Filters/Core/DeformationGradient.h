@@ -39,9 +39,6 @@ public:
   /// caller has it already; the pinned points start there).
   void Evaluate(const MeshTopology& topo, double t, Points& x) const;
 
-  /// Rotation vector (axis times angle, after unwrapping) of each triangle.
-  const Points& RotationVectors() const { return this->Omega; }
-
   /// The factorised Poisson system, for further solves on the same mesh
   /// (the isometric refinement).
   const LeastSquaresStitching& Stitcher() const { return *this->Stitching; }
@@ -51,11 +48,8 @@ public:
   void MoveCentroidsOntoLinearPath(double t, Points& x) const;
 
 private:
-  Points X0, X1;
-  Points Omega;                          // 3 x m
   Points Axis;                           // unit rotation axis per triangle
   Eigen::VectorXd Angle;                 // rotation angle per triangle (after unwrapping)
-  std::vector<Eigen::Matrix3d> Stretch;  // S per triangle (setup only)
   // Per half-edge (column 3g + k): edge k of triangle g in S0, and S times it,
   // so a frame is (1 - t) e + t S e rotated by R(t): no matrix per triangle.
   Points Edge0, StretchedEdge0;
@@ -64,7 +58,6 @@ private:
   std::vector<int> Piece;                // vertex-graph component of each point
   Points Centroid0, Centroid1;           // per piece
   Eigen::VectorXd PieceSize;
-  std::vector<int> Pinned;               // one point per piece
 };
 }
 

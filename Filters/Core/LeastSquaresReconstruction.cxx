@@ -10,28 +10,23 @@ namespace imorph
 
 std::vector<bool> ChooseAnchors(const MeshTopology& topo, const DualTree& tree)
 {
-  const int n = topo.NumberOfPoints;
-  DisjointSets pieces(n);
-  for (const auto& e : topo.Edges)
-  {
-    pieces.Union(e[0], e[1]);
-  }
-  std::vector<bool> pieceAnchored(n, false);
-  std::vector<bool> anchored(n, false);
+  int count = 0;
+  const std::vector<int> piece = topo.ConnectedPieces(count);
+  std::vector<bool> pieceAnchored(count, false);
+  std::vector<bool> anchored(topo.NumberOfPoints, false);
   // Roots in component order: the lowest-numbered component of a piece wins.
   for (int k = 0; k < tree.NumberOfComponents(); ++k)
   {
     const int v = topo.Cells[tree.RootTriangle(k)][0];
-    const int piece = pieces.Find(v);
-    if (!pieceAnchored[piece])
+    if (!pieceAnchored[piece[v]])
     {
-      pieceAnchored[piece] = true;
+      pieceAnchored[piece[v]] = true;
       anchored[v] = true;
     }
   }
-  for (int v = 0; v < n; ++v)
+  for (int v = 0; v < topo.NumberOfPoints; ++v)
   {
-    if (!pieceAnchored[pieces.Find(v)])
+    if (!pieceAnchored[piece[v]])
     {
       anchored[v] = true; // a point in no triangle
     }

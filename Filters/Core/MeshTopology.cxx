@@ -71,4 +71,25 @@ MeshTopology MeshTopology::Build(int numberOfPoints, const Triangles& cells)
   }
   return topo;
 }
+
+std::vector<int> MeshTopology::ConnectedPieces(int& count) const
+{
+  DisjointSets sets(this->NumberOfPoints);
+  for (const auto& e : this->Edges)
+  {
+    sets.Union(e[0], e[1]);
+  }
+  std::vector<int> pieceOfRoot(this->NumberOfPoints, -1), piece(this->NumberOfPoints);
+  count = 0;
+  for (int v = 0; v < this->NumberOfPoints; ++v)
+  {
+    const int r = sets.Find(v);
+    if (pieceOfRoot[r] < 0)
+    {
+      pieceOfRoot[r] = count++;
+    }
+    piece[v] = pieceOfRoot[r];
+  }
+  return piece;
+}
 }

@@ -63,6 +63,11 @@ struct MeshTopology
   /// Arcs of the dual graph: only edges with exactly two triangles give one.
   std::vector<DualArc> Arcs;
 
+  /// The connected pieces of the vertex graph (points joined by edges): the
+  /// piece of every point, numbered in order of their lowest point; `count`
+  /// receives the number of pieces. A point in no triangle is a piece alone.
+  std::vector<int> ConnectedPieces(int& count) const;
+
   /// Validates indices (throws InputError naming the cell) and builds the rest.
   static MeshTopology Build(int numberOfPoints, const Triangles& cells);
 

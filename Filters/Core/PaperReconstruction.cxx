@@ -62,17 +62,17 @@ CandidateStatistics PaperReconstruction::Reconstruct(const MeshTopology& topo, c
     scale = std::max(scale, s.RootPositions.col(k).cwiseAbs().maxCoeff());
   }
   scale = std::max(scale, s.Lengths.size() ? s.Lengths.maxCoeff() : 0.0);
-  this->Tolerance = 1e-13 * std::max(scale, 1e-300);
+  const double tolerance = 1e-13 * std::max(scale, 1e-300);
   CandidateStatistics stats;
-  this->Stored = 0;
+  size_t stored = 0; // representatives held by all points this frame
   // Adds one weighted candidate to v, merging only once the budget is spent.
   auto add = [&](int v, const Vec3& p, double w) {
     CandidateSet& set = this->Sets[v];
     const size_t before = static_cast<size_t>(set.NumberOfRepresentatives());
-    const bool over = this->Stored > this->Budget;
+    const bool over = stored > this->Budget;
     stats.Merged = stats.Merged || over;
-    set.Add(p, w, over ? PointFloor : std::numeric_limits<size_t>::max(), this->Tolerance);
-    this->Stored = this->Stored + static_cast<size_t>(set.NumberOfRepresentatives()) - before;
+    set.Add(p, w, over ? PointFloor : std::numeric_limits<size_t>::max(), tolerance);
+    stored = stored + static_cast<size_t>(set.NumberOfRepresentatives()) - before;
     this->LastUpdate[v] = clock;
   };
 

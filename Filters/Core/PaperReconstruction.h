@@ -47,8 +47,6 @@ public:
 
 private:
   size_t Budget;
-  size_t Stored = 0;
-  double Tolerance = 0.0;
   std::vector<CandidateSet> Sets;
   std::vector<long long> LastUpdate;
 };
