@@ -5,11 +5,14 @@
 #define MorphTestUtilities_h
 
 #include "vtkCommand.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPLYReader.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <iostream>
 #include <string>
@@ -82,6 +85,20 @@ inline bool SamePointsBitwise(vtkPolyData* a, vtkPolyData* b)
     }
   }
   return true;
+}
+
+/// The largest distance between point i of a and point i of b.
+inline double MaxPointDistance(vtkPolyData* a, vtkPolyData* b)
+{
+  double worst = 0.0;
+  for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
+  {
+    double p[3], q[3];
+    a->GetPoint(i, p);
+    b->GetPoint(i, q);
+    worst = std::max(worst, std::sqrt(vtkMath::Distance2BetweenPoints(p, q)));
+  }
+  return worst;
 }
 
 inline vtkSmartPointer<vtkPolyData> ReadPose(const std::string& file)

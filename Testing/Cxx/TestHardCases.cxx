@@ -204,14 +204,7 @@ int main()
   for (double t : { 0.3, 0.8 })
   {
     auto same = Morph(hand0, hand0, t);
-    double worst = 0.0;
-    for (vtkIdType i = 0; i < same->GetNumberOfPoints(); ++i)
-    {
-      double p[3], q[3];
-      same->GetPoint(i, p);
-      hand0->GetPoint(i, q);
-      worst = std::max(worst, std::sqrt(vtkMath::Distance2BetweenPoints(p, q)));
-    }
+    const double worst = MaxPointDistance(same, hand0);
     Expect(worst < 1e-6 * hand0->GetLength(), "identical poses: constant morph at t = " + std::to_string(t));
   }
 

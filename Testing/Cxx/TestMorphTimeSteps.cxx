@@ -77,23 +77,9 @@ int main()
   Expect(mid->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()) == 0.5, "DATA_TIME_STEP is 0.5");
   vtkDataArray* t = mid->GetFieldData()->GetArray("MorphTime");
   Expect(t && t->GetTuple1(0) == 0.5, "field MorphTime is 0.5");
-  double moved = 0.0;
-  for (vtkIdType i = 0; i < mid->GetNumberOfPoints(); ++i)
-  {
-    double p[3], q[3];
-    mid->GetPoint(i, p);
-    start->GetPoint(i, q);
-    moved = std::max(moved, std::sqrt(vtkMath::Distance2BetweenPoints(p, q)));
-  }
+  const double moved = MaxPointDistance(mid, start);
   Expect(moved > 0.05, "t = 0.5 differs from t = 0 (max displacement " + std::to_string(moved) + ")");
-  double startError = 0.0;
-  for (vtkIdType i = 0; i < start->GetNumberOfPoints(); ++i)
-  {
-    double p[3], q[3];
-    start->GetPoint(i, p);
-    horse0->GetPoint(i, q);
-    startError = std::max(startError, std::sqrt(vtkMath::Distance2BetweenPoints(p, q)));
-  }
+  const double startError = MaxPointDistance(start, horse0);
   Expect(startError < 1e-6, "t = 0 reproduces the source (max distance " + std::to_string(startError) + ")");
 
   vtkDataArray* deviation = mid->GetCellData()->GetArray("EdgeLengthDeviation");

@@ -104,14 +104,7 @@ int main()
   Expect(worstLength <= 1e-9, "every bone has its interpolated length to 1e-9");
 
   morph->UpdateTimeStep(0.0);
-  double startError = 0.0;
-  for (vtkIdType i = 0; i < 30; ++i)
-  {
-    double p[3], q[3];
-    morph->GetOutput()->GetPoint(i, p);
-    s0->GetPoint(i, q);
-    startError = std::max(startError, std::sqrt(vtkMath::Distance2BetweenPoints(p, q)));
-  }
+  const double startError = MaxPointDistance(morph->GetOutput(), s0);
   Expect(startError <= 1e-9 * size, "S(0) reproduces frame 0");
   vtkDataArray* passed = morph->GetOutput()->GetPointData()->GetArray("JointId");
   Expect(passed && passed->GetNumberOfTuples() == 30 && passed->GetTuple1(7) == 107,
@@ -136,15 +129,7 @@ int main()
     morph->UpdateTimeStep(k / 100.0);
     if (k > 0)
     {
-      double largest = 0.0;
-      for (vtkIdType i = 0; i < 30; ++i)
-      {
-        double p[3], q[3];
-        morph->GetOutput()->GetPoint(i, p);
-        previous->GetPoint(i, q);
-        largest = std::max(largest, std::sqrt(vtkMath::Distance2BetweenPoints(p, q)));
-      }
-      steps.push_back(largest);
+      steps.push_back(MaxPointDistance(morph->GetOutput(), previous));
     }
     previous->DeepCopy(morph->GetOutput());
   }
