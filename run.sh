@@ -53,6 +53,12 @@ build() {
   cmake --build "$BUILD" -j "$JOBS" >"$ROOT/.build.log" 2>&1 || { tail -50 "$ROOT/.build.log"; exit 1; }
 }
 
+# Xvfb resets itself whenever its last client disconnects, and a client that
+# connects during the reset fails with "bad X server connection": between two
+# ctest rendering tests that happened about once in three runs. -noreset keeps
+# one server state for the whole command.
+xvfb() { xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" "$@"; }
+
 plugin() { echo "$BUILD/lib/paraview-5.11/plugins/IsometricMorph/IsometricMorph.so"; }
 
 demo() {
@@ -62,9 +68,9 @@ demo() {
   echo "== morph of the bundled horse poses (C++ pipeline): 21 frames"
   "$BUILD/bin/MorphPLY" Data/horse-gallop-0001.ply Data/horse-gallop-0020.ply "$out/horse" 21
   echo "== renderings, shape space beside the linear blend (pvpython and the plugin)"
-  xvfb-run -a -s "-screen 0 1280x1024x24" pvpython Examples/demo_render.py "$(plugin)" Data "$out"
+  xvfb pvpython Examples/demo_render.py "$(plugin)" Data "$out"
   echo "== skeleton morph, walk frame 0 to 240 (pvpython and the plugin)"
-  xvfb-run -a -s "-screen 0 1280x1024x24" pvpython Examples/demo_skeleton.py "$(plugin)" Data "$out"
+  xvfb pvpython Examples/demo_skeleton.py "$(plugin)" Data "$out"
   echo "== metrics (SPEC.md), shape space vs linear blend (and the other methods)"
   for method in Linear LeastSquares DeformationGradient Paper; do
     "$BUILD/bin/MorphBenchmark" --mesh horse Data/horse-gallop-0001.ply Data/horse-gallop-0020.ply \
@@ -77,10 +83,7 @@ demo() {
 run_tests() {
   build
   cd "$BUILD"
-  # A rendering test now and then loses its X connection to Xvfb at start-up
-  # ("bad X server connection", seen about once in twenty runs, never twice in
-  # a row): one rerun of a failed test, so a real failure still fails.
-  xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure -j 2 --repeat until-pass:2
+  xvfb ctest --output-on-failure -j 2
 }
 
 # Regenerate every baseline image from the current build. Only after looking
@@ -91,7 +94,7 @@ baselines() {
   local dir=$ROOT/Testing/Baselines tmp=$BUILD/Testing/Temporary
   mkdir -p "$dir"
   rm -f "$dir"/*.png "$tmp"/*.png
-  (cd "$BUILD" && xvfb-run -a -s "-screen 0 1280x1024x24" ctest -L image -E mismatch >/dev/null 2>&1 || true)
+  (cd "$BUILD" && xvfb ctest -L image -E mismatch >/dev/null 2>&1 || true)
   local n=0
   for f in "$tmp"/*.png; do
     case "$f" in *.diff.png | *.valid.png) continue ;; esac
