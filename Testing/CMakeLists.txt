@@ -11,6 +11,9 @@ set(core_tests
   TestRigidMotion
   TestSkeletonSynthetic
   TestSlerp)
+if (TARGET IsometricMorphCore AND ISOMETRICMORPH_HAVE_CHOLMOD_BUILD)
+  list(APPEND core_tests TestSupernodalSolve) # the CHOLMOD build's own back-substitution
+endif ()
 foreach (test IN LISTS core_tests)
   add_executable(${test} Core/${test}.cxx)
   target_link_libraries(${test} PRIVATE IsometricMorphCore)

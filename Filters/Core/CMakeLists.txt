@@ -24,9 +24,10 @@ target_compile_features(IsometricMorphCore PUBLIC cxx_std_17)
 set_target_properties(IsometricMorphCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # CHOLMOD (SuiteSparse) for the sparse Cholesky factorisation when present:
-# measured about twice as fast per back-substitution as Eigen's
-# SimplicialLDLT on large meshes (see the benchmark report).
+# factorised by CHOLMOD, back-substituted by SupernodalSolve.cxx; measured
+# faster than Eigen's SimplicialLDLT at every size (see the benchmark report).
 option(ISOMETRICMORPH_USE_CHOLMOD "Use SuiteSparse CHOLMOD for the sparse factorisation" ON)
+set(ISOMETRICMORPH_HAVE_CHOLMOD_BUILD OFF CACHE INTERNAL "")
 if (ISOMETRICMORPH_USE_CHOLMOD)
   find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
   find_library(CHOLMOD_LIBRARY cholmod)
@@ -35,6 +36,8 @@ if (ISOMETRICMORPH_USE_CHOLMOD)
     target_compile_definitions(IsometricMorphCore PUBLIC ISOMETRICMORPH_HAVE_CHOLMOD)
     target_include_directories(IsometricMorphCore PUBLIC "${CHOLMOD_INCLUDE_DIR}")
     target_link_libraries(IsometricMorphCore PUBLIC "${CHOLMOD_LIBRARY}")
+    target_sources(IsometricMorphCore PRIVATE SupernodalSolve.cxx)
+    set(ISOMETRICMORPH_HAVE_CHOLMOD_BUILD ON CACHE INTERNAL "")
   else ()
     message(STATUS "IsometricMorph: CHOLMOD not found, using Eigen's SimplicialLDLT")
   endif ()

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "DeformationGradient.h"
 
+#include "ParallelBlocks.h"
+
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
 
@@ -208,17 +210,19 @@ void DeformationGradientMorph::Evaluate(const MeshTopology& topo, double t, Poin
   const int m = static_cast<int>(topo.Cells.size());
   Points& edges = this->EdgeBuffer;
   edges.resize(3, 3 * m);
-  for (int g = 0; g < m; ++g)
-  {
-    // Rodrigues' rotation by t |w| about w / |w| of (1 - t) e + t S e.
-    const Vec3 axis = this->Axis.col(g);
-    const double c = std::cos(t * this->Angle[g]), s = std::sin(t * this->Angle[g]);
-    for (int k = 0; k < 3; ++k)
+  ForEachBlock(m, 0, [&](int begin, int end) {
+    for (int g = begin; g < end; ++g)
     {
-      const Vec3 v = (1.0 - t) * this->Edge0.col(3 * g + k) + t * this->StretchedEdge0.col(3 * g + k);
-      edges.col(3 * g + k) = c * v + s * axis.cross(v) + (1.0 - c) * axis.dot(v) * axis;
+      // Rodrigues' rotation by t |w| about w / |w| of (1 - t) e + t S e.
+      const Vec3 axis = this->Axis.col(g);
+      const double c = std::cos(t * this->Angle[g]), s = std::sin(t * this->Angle[g]);
+      for (int k = 0; k < 3; ++k)
+      {
+        const Vec3 v = (1.0 - t) * this->Edge0.col(3 * g + k) + t * this->StretchedEdge0.col(3 * g + k);
+        edges.col(3 * g + k) = c * v + s * axis.cross(v) + (1.0 - c) * axis.dot(v) * axis;
+      }
     }
-  }
+  });
   this->Stitching->StitchEdges(topo, edges, x);
   this->MoveCentroidsOntoLinearPath(t, x);
 }

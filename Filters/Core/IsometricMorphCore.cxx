@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "IsometricMorphCore.h"
 
+#include "ParallelBlocks.h"
+
 #include <cmath>
 
 namespace imorph
@@ -41,6 +43,7 @@ void IsometricMorphCore::Setup(const Points& source, const Points& target, const
   CheckFinite(source, "source pose");
   CheckFinite(target, "target pose");
   this->Opts = options;
+  this->Interpolated = ShapeSpacePoint();
   this->Topo = MeshTopology::Build(static_cast<int>(source.cols()), cells);
   Report(progress, 0.1);
 
@@ -52,7 +55,6 @@ void IsometricMorphCore::Setup(const Points& source, const Points& target, const
   this->Tree_ = DualTree::Build(this->Topo, this->X0, this->X1, options.Weights);
   Report(progress, 0.4);
   this->Seg = ShapeSpaceSegment(this->Topo, this->Tree_, this->X0, this->X1);
-  this->ThirdPoints = ThirdPointIndices(this->Topo, this->Tree_);
   Report(progress, 0.5);
 
   this->Stitching.reset();
@@ -64,6 +66,16 @@ void IsometricMorphCore::Setup(const Points& source, const Points& target, const
     this->RefineFromShapeSpace)
   {
     this->Stitching = std::make_unique<LeastSquaresStitching>(this->Topo, this->Anchored);
+    this->Placement = TreePlacementPlan(this->Topo, this->Tree_);
+  }
+  else
+  {
+    this->Placement = TreePlacementPlan();
+  }
+  this->ThirdPoints.clear();
+  if (options.MorphMethod == Method::ShapeSpace && options.MorphReconstruction == Reconstruction::Paper)
+  {
+    this->ThirdPoints = ThirdPointIndices(this->Topo, this->Tree_);
   }
   this->Paper = PaperReconstruction(options.CandidateBudget);
   if (options.MorphMethod == Method::DeformationGradient || options.MorphMethod == Method::Refined)
@@ -89,11 +101,11 @@ MorphFrame IsometricMorphCore::Evaluate(double t, const ProgressCallback& progre
   frame.PointSpread.setZero(n);
   // The other methods need only the interpolated lengths (for the deviation
   // array), not the SLERP of every normal.
-  ShapeSpacePoint s;
+  ShapeSpacePoint& s = this->Interpolated;
   const bool pull = this->Opts.MorphMethod == Method::Refined && this->Opts.Refinement.NormalWeight > 0.0;
   if (this->Opts.MorphMethod == Method::ShapeSpace || pull || this->RefineFromShapeSpace)
   {
-    s = this->Seg.Interpolate(t);
+    this->Seg.Interpolate(t, s);
   }
   else
   {
@@ -105,7 +117,7 @@ MorphFrame IsometricMorphCore::Evaluate(double t, const ProgressCallback& progre
   {
     if (this->RefineFromShapeSpace)
     {
-      PlaceTriangleSoup(this->Topo, this->Tree_, this->ThirdPoints, s, this->Soup);
+      this->Placement.Place(s, this->Soup);
       this->Stitching->Stitch(this->Topo, this->Soup, frame.Positions);
     }
     else
@@ -123,7 +135,7 @@ MorphFrame IsometricMorphCore::Evaluate(double t, const ProgressCallback& progre
   {
     if (this->Opts.MorphReconstruction == Reconstruction::LeastSquares)
     {
-      PlaceTriangleSoup(this->Topo, this->Tree_, this->ThirdPoints, s, this->Soup);
+      this->Placement.Place(s, this->Soup);
       Report(progress, 0.6);
       // Anchors sit on their interpolated (linear) positions, already in frame.Positions.
       this->Stitching->Stitch(this->Topo, this->Soup, frame.Positions);
@@ -139,20 +151,26 @@ MorphFrame IsometricMorphCore::Evaluate(double t, const ProgressCallback& progre
   }
   Report(progress, 0.9);
 
-  const Eigen::VectorXd l = EdgeLengths(this->Topo, frame.Positions);
+  // Per triangle the largest relative deviation of its edge lengths from the
+  // interpolated ones (each edge measured from its triangle's side: the same
+  // value whichever triangle measures it).
   const int m = static_cast<int>(this->Topo.Cells.size());
-  frame.CellLengthDeviation.setZero(m);
-  for (int g = 0; g < m; ++g)
-  {
-    double worst = 0.0;
-    for (int e : this->Topo.TriangleEdges[g])
+  frame.CellLengthDeviation.resize(m);
+  ForEachBlock(m, 0, [&](int begin, int end) {
+    for (int g = begin; g < end; ++g)
     {
-      const double target = s.Lengths[e];
-      const double dev = std::abs(l[e] - target);
-      worst = std::max(worst, target > 0.0 ? dev / target : dev);
+      const Triangle& c = this->Topo.Cells[g];
+      double worst = 0.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        const double target = s.Lengths[this->Topo.TriangleEdges[g][k]];
+        const double dev =
+          std::abs((frame.Positions.col(c[(k + 1) % 3]) - frame.Positions.col(c[k])).norm() - target);
+        worst = std::max(worst, target > 0.0 ? dev / target : dev);
+      }
+      frame.CellLengthDeviation[g] = worst;
     }
-    frame.CellLengthDeviation[g] = worst;
-  }
+  });
   Report(progress, 1.0);
   return frame;
 }

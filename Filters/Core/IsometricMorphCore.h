@@ -89,11 +89,13 @@ private:
   Points X0, X1;
   RigidMotion Motion;
   ShapeSpaceSegment Seg;
-  std::vector<int> ThirdPoints;
+  std::vector<int> ThirdPoints;      // Paper only
+  TreePlacementPlan Placement;       // LeastSquares and a polygon's Refined only
   std::unique_ptr<LeastSquaresStitching> Stitching;
   std::vector<bool> Anchored;
   PaperReconstruction Paper;
   TriangleSoup Soup;
+  ShapeSpacePoint Interpolated;      // s(t) of the last frame, its storage reused
   DeformationGradientMorph Gradient;
   /// Refined on a mesh whose dual graph is a tree (a triangulated polygon):
   /// start from the shape space, which is exact there (Theorem 3.1), so the

@@ -1,56 +1,28 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "IsometricRefinement.h"
 
+#include "ParallelBlocks.h"
 #include "Slerp.h"
 
 #include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
-#include <thread>
 #include <vector>
 
 namespace imorph
 {
-namespace
-{
-// Each triangle's fit is independent: split the triangles into contiguous
-// blocks, one per thread; the result does not depend on the split.
-template <typename F>
-void ForEachTriangle(int m, int threads, const F& f)
-{
-  const int n = std::max(1, std::min(threads, m / 4096 + 1));
-  if (n == 1)
-  {
-    f(0, m);
-    return;
-  }
-  std::vector<std::thread> pool;
-  for (int k = 0; k < n; ++k)
-  {
-    pool.emplace_back(f, static_cast<int>(static_cast<long long>(m) * k / n),
-      static_cast<int>(static_cast<long long>(m) * (k + 1) / n));
-  }
-  for (std::thread& th : pool)
-  {
-    th.join();
-  }
-}
-}
-
 void RefineTowardShapeSpace(const MeshTopology& topo, const DeformationGradientMorph& start,
   const Eigen::VectorXd& lengths, const Points& normals, double t, const RefinementOptions& options,
   Points& x)
 {
   const int m = static_cast<int>(topo.Cells.size());
-  const int threads = options.Threads > 0
-    ? options.Threads
-    : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = options.Threads;
   const bool pull = options.NormalWeight > 0.0 && normals.cols() == m;
   Points edges(3, 3 * m);
   for (int iteration = 0; iteration < options.Iterations; ++iteration)
   {
-    ForEachTriangle(m, threads, [&](int begin, int end) {
+    ForEachBlock(m, threads, [&](int begin, int end) {
       for (int g = begin; g < end; ++g)
       {
         const Triangle& c = topo.Cells[g];

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "LeastSquaresReconstruction.h"
 
+#include "ParallelBlocks.h"
+
 #include <cstdlib>
 #include <numeric>
 #include <string>
@@ -116,8 +118,7 @@ LeastSquaresStitching::LeastSquaresStitching(const MeshTopology& topo,
 #ifdef ISOMETRICMORPH_HAVE_CHOLMOD
   if (solver == SparseSolver::Cholmod)
   {
-    this->Supernodal = std::make_unique<Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>>>();
-    this->Supernodal->compute(l);
+    this->Supernodal = std::make_unique<SupernodalCholesky>(l);
     return;
   }
 #endif
@@ -130,14 +131,16 @@ void LeastSquaresStitching::Stitch(const MeshTopology& topo, const TriangleSoup&
 {
   const int m = static_cast<int>(topo.Cells.size());
   this->EdgeBuffer.resize(3, 3 * m);
-  for (int g = 0; g < m; ++g)
-  {
-    for (int k = 0; k < 3; ++k)
+  ForEachBlock(m, 0, [&](int begin, int end) {
+    for (int g = begin; g < end; ++g)
     {
-      this->EdgeBuffer.col(3 * g + k) =
-        soup.Copies.col(3 * g + (k + 1) % 3) - soup.Copies.col(3 * g + k);
+      for (int k = 0; k < 3; ++k)
+      {
+        this->EdgeBuffer.col(3 * g + k) =
+          soup.Copies.col(3 * g + (k + 1) % 3) - soup.Copies.col(3 * g + k);
+      }
     }
-  }
+  });
   this->StitchEdges(topo, this->EdgeBuffer, x);
 }
 
@@ -150,8 +153,9 @@ void LeastSquaresStitching::StitchEdges(const MeshTopology& topo, const Points& 
   }
   // Right-hand side: the (weighted) divergence of the wanted edge vectors.
   // Accumulated as 3 x n (each point's xyz contiguous, so the scattered
-  // additions touch one cache line), transposed once for the solver.
-  Points divergence = Points::Zero(3, nf);
+  // additions touch one cache line), the layout the solver works in.
+  Points& divergence = this->Divergence;
+  divergence.setZero(3, nf);
   const int m = static_cast<int>(topo.Cells.size());
   for (int g = 0; g < m; ++g)
   {
@@ -176,18 +180,21 @@ void LeastSquaresStitching::StitchEdges(const MeshTopology& topo, const Points& 
   {
     xa.row(a) = x.col(this->AnchoredPoints[a]).transpose();
   }
-  Eigen::MatrixX3d rhs = divergence.transpose();
-  rhs -= this->FreeAnchored * xa;
+  divergence -= (this->FreeAnchored * xa).transpose();
 #ifdef ISOMETRICMORPH_HAVE_CHOLMOD
-  const Eigen::MatrixX3d xf = this->Supernodal ? Eigen::MatrixX3d(this->Supernodal->solve(rhs))
-                                               : Eigen::MatrixX3d(this->Simplicial->solve(rhs));
-#else
-  const Eigen::MatrixX3d xf = this->Simplicial->solve(rhs);
+  if (this->Supernodal)
+  {
+    this->Supernodal->Solve(divergence); // in place, in the 3 x n layout
+  }
+  else
 #endif
-  const Points solved = xf.transpose();
+  {
+    const Eigen::MatrixX3d xf = this->Simplicial->solve(Eigen::MatrixX3d(divergence.transpose()));
+    divergence = xf.transpose();
+  }
   for (Eigen::Index f = 0; f < nf; ++f)
   {
-    x.col(this->FreePoints[f]) = solved.col(f);
+    x.col(this->FreePoints[f]) = divergence.col(f);
   }
 }
 

@@ -12,7 +12,7 @@
 
 #include <Eigen/SparseCholesky>
 #ifdef ISOMETRICMORPH_HAVE_CHOLMOD
-#include <Eigen/CholmodSupport>
+#include "SupernodalSolve.h"
 #endif
 
 #include <memory>
@@ -60,10 +60,11 @@ private:
   std::vector<double> Weights;
   std::unique_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>> Simplicial;
 #ifdef ISOMETRICMORPH_HAVE_CHOLMOD
-  std::unique_ptr<Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>>> Supernodal;
+  std::unique_ptr<SupernodalCholesky> Supernodal;
 #endif
-  /// Reused per frame, so a frame allocates nothing of the mesh's size.
+  /// Reused per frame, so a frame allocates little of the mesh's size.
   mutable Points EdgeBuffer;
+  mutable Points Divergence;
 };
 
 /// The points, per connected piece of the vertex graph, to anchor: the root

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ShapeSpaceEncoding.h"
 
+#include "ParallelBlocks.h"
 #include "Slerp.h"
 
 #include <Eigen/Geometry>
@@ -83,6 +84,12 @@ ShapeSpaceSegment::ShapeSpaceSegment(
 ShapeSpacePoint ShapeSpaceSegment::Interpolate(double t) const
 {
   ShapeSpacePoint s;
+  this->Interpolate(t, s);
+  return s;
+}
+
+void ShapeSpaceSegment::Interpolate(double t, ShapeSpacePoint& s) const
+{
   s.Lengths = (1.0 - t) * this->S0.Lengths + t * this->S1.Lengths;
   s.RootPositions = (1.0 - t) * this->S0.RootPositions + t * this->S1.RootPositions;
   s.RootDirections.resize(3, this->S0.RootDirections.cols());
@@ -92,11 +99,12 @@ ShapeSpacePoint ShapeSpaceSegment::Interpolate(double t) const
       this->S0.RootDirections.col(k), this->S1.RootDirections.col(k), t, this->RootAxes.col(k));
   }
   s.Normals.resize(3, this->S0.Normals.cols());
-  for (Eigen::Index g = 0; g < s.Normals.cols(); ++g)
-  {
-    s.Normals.col(g) =
-      Slerp(this->S0.Normals.col(g), this->S1.Normals.col(g), t, this->NormalAxes.col(g));
-  }
-  return s;
+  ForEachBlock(static_cast<int>(s.Normals.cols()), 0, [&](int begin, int end) {
+    for (int g = begin; g < end; ++g)
+    {
+      s.Normals.col(g) =
+        Slerp(this->S0.Normals.col(g), this->S1.Normals.col(g), t, this->NormalAxes.col(g));
+    }
+  });
 }
 }

@@ -43,6 +43,9 @@ public:
 
   /// s(t): lengths and root positions linear, directions by SLERP (robust at 0 and pi).
   ShapeSpacePoint Interpolate(double t) const;
+  /// The same into `s`, reusing its storage (a frame then allocates nothing
+  /// of the mesh's size here).
+  void Interpolate(double t, ShapeSpacePoint& s) const;
 
   const ShapeSpacePoint& Start() const { return this->S0; }
   const ShapeSpacePoint& End() const { return this->S1; }

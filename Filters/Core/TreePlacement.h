@@ -25,8 +25,31 @@ struct TriangleSoup
 /// root edge). Computed once per input.
 std::vector<int> ThirdPointIndices(const MeshTopology& topo, const DualTree& tree);
 
-void PlaceTriangleSoup(const MeshTopology& topo, const DualTree& tree,
-  const std::vector<int>& thirdPoints, const ShapeSpacePoint& s, TriangleSoup& soup);
+/// The depth-first walk of the dual tree resolved once per input into one
+/// record per triangle, in walk order: which soup columns to copy from the
+/// parent, which to write, which lengths to read. A frame then streams
+/// through these records instead of chasing the topology's per-triangle
+/// arrays in tree order, which on large meshes missed the cache on every
+/// triangle.
+class TreePlacementPlan
+{
+public:
+  TreePlacementPlan() = default;
+  TreePlacementPlan(const MeshTopology& topo, const DualTree& tree);
+
+  void Place(const ShapeSpacePoint& s, TriangleSoup& soup) const;
+
+private:
+  struct Step
+  {
+    int Triangle;
+    int ParentA, ParentB; // soup columns of the shared points in the parent; ParentA = -1 - component for a root
+    int A, B, C;          // soup columns written: the two shared points, the third point
+    int EdgeCA, EdgeBC;   // lengths from the third point to A and to B
+    int RootEdge;         // a root's first edge (A to B), else -1
+  };
+  std::vector<Step> Steps;
+};
 }
 
 #endif

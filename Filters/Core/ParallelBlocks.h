@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The per-triangle and per-point loops of a frame are independent from one
+// item to the next: split them into contiguous blocks, one per core, with
+// plain std::thread (the core stays free of VTK, so vtkSMPTools is not an
+// option here). Each item is computed exactly as in a serial loop, so the
+// result never depends on the split.
+#ifndef imorph_ParallelBlocks_h
+#define imorph_ParallelBlocks_h
+
+#include <algorithm>
+#include <thread>
+#include <vector>
+
+namespace imorph
+{
+/// Threads to use when the caller asks for 0: every core.
+inline int DefaultThreads()
+{
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+/// Calls f(begin, end) on contiguous blocks covering [0, count). Blocks of
+/// fewer than 4096 items are not worth a thread.
+template <typename F>
+void ForEachBlock(int count, int threads, const F& f)
+{
+  const int n = std::max(1, std::min(threads > 0 ? threads : DefaultThreads(), count / 4096 + 1));
+  if (n == 1)
+  {
+    f(0, count);
+    return;
+  }
+  std::vector<std::thread> pool;
+  for (int k = 1; k < n; ++k)
+  {
+    pool.emplace_back(f, static_cast<int>(static_cast<long long>(count) * k / n),
+      static_cast<int>(static_cast<long long>(count) * (k + 1) / n));
+  }
+  f(0, static_cast<int>(static_cast<long long>(count) / n)); // this thread takes the first block
+  for (std::thread& th : pool)
+  {
+    th.join();
+  }
+}
+}
+
+#endif
