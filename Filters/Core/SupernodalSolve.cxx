@@ -265,17 +265,20 @@ void SupernodalCholesky::Solve(Points& b, bool parallel) const
   // The two parts touch disjoint columns (their top updates go to their own
   // copies), so they may run at once; the arithmetic is the same either way.
   const bool threads = parallel && n >= ParallelColumns && !this->PartSupernodes[1].empty();
-  if (threads)
-  {
-    std::thread other([&] { this->Forward(1, w); });
-    this->Forward(0, w);
-    other.join();
-  }
-  else
-  {
-    this->Forward(0, w);
-    this->Forward(1, w);
-  }
+  const auto bothParts = [threads](const auto& pass) {
+    if (threads)
+    {
+      std::thread other([&] { pass(1); });
+      pass(0);
+      other.join();
+    }
+    else
+    {
+      pass(0);
+      pass(1);
+    }
+  };
+  bothParts([&](int part) { this->Forward(part, w); });
   for (int k = 0; k < nTop; ++k)
   {
     w.col(this->TopColumns[k]) += w.col(n + k);
@@ -283,17 +286,7 @@ void SupernodalCholesky::Solve(Points& b, bool parallel) const
   }
   this->Forward(2, w);
   this->Backward(2, w);
-  if (threads)
-  {
-    std::thread other([&] { this->Backward(1, w); });
-    this->Backward(0, w);
-    other.join();
-  }
-  else
-  {
-    this->Backward(0, w);
-    this->Backward(1, w);
-  }
+  bothParts([&](int part) { this->Backward(part, w); });
   for (int k = 0; k < n; ++k)
   {
     b.col(perm[k]) = w.col(k);
