@@ -31,3 +31,18 @@ foreach (test IN ITEMS TestDeformationGradient TestEndpoints TestPaperCandidates
   target_compile_definitions(${test} PRIVATE ISOMETRICMORPH_DATA_DIR="${root}/Data")
   add_test(NAME Sanitize.${test} COMMAND ${test})
 endforeach ()
+
+# The CHOLMOD build's own back-substitution, instrumented on its own: it
+# reads CHOLMOD's factor arrays directly, so out-of-range reads there are
+# what this run looks for (CHOLMOD itself is not instrumented).
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+find_library(CHOLMOD_LIBRARY cholmod)
+if (CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)
+  add_executable(TestSupernodalSolve "${root}/Testing/Core/TestSupernodalSolve.cxx"
+    "${root}/Filters/Core/SupernodalSolve.cxx" "${root}/Filters/Core/MeshTopology.cxx")
+  target_include_directories(TestSupernodalSolve PRIVATE "${root}/Filters/Core" "${root}/Testing/Core"
+    "${CHOLMOD_INCLUDE_DIR}")
+  target_link_libraries(TestSupernodalSolve PRIVATE Eigen3::Eigen Boost::headers "${CHOLMOD_LIBRARY}")
+  target_compile_definitions(TestSupernodalSolve PRIVATE ISOMETRICMORPH_DATA_DIR="${root}/Data")
+  add_test(NAME Sanitize.TestSupernodalSolve COMMAND TestSupernodalSolve)
+endif ()
