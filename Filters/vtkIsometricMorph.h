@@ -46,7 +46,9 @@
  * Everything that depends only on the inputs (alignment, encoding, dual
  * tree, factorisation) is computed once per change of the inputs or of a
  * setting other than MorphTime and NumberOfTimeSteps; each further time
- * costs only interpolation and reconstruction.
+ * costs only interpolation and reconstruction. A frame's per-triangle loops
+ * and its back-substitution run on every core (plain threads, independent
+ * of vtkSMPTools); the result does not depend on the number of cores.
  *
  * @warning The inputs must be triangle meshes (polygons with three points;
  * strips and other polygons are rejected) or line skeletons without cycles,

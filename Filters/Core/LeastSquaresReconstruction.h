@@ -27,7 +27,7 @@ enum class SparseSolver
 };
 
 /// Whether this build has CHOLMOD, and the solver used by default: CHOLMOD
-/// when available (measured faster at every size, see the benchmark report).
+/// when available (measured faster per frame at every size, see the benchmark report).
 bool HaveCholmod();
 SparseSolver DefaultSparseSolver();
 
