@@ -66,17 +66,15 @@ void IsometricMorphCore::Setup(const Points& source, const Points& target, const
     this->RefineFromShapeSpace)
   {
     this->Stitching = std::make_unique<LeastSquaresStitching>(this->Topo, this->Anchored);
-    this->Placement = TreePlacementPlan(this->Topo, this->Tree_);
   }
-  else
-  {
-    this->Placement = TreePlacementPlan();
-  }
-  this->ThirdPoints.clear();
-  if (options.MorphMethod == Method::ShapeSpace && options.MorphReconstruction == Reconstruction::Paper)
-  {
-    this->ThirdPoints = ThirdPointIndices(this->Topo, this->Tree_);
-  }
+  // What each reconstruction walks the tree with: the placement plan for the
+  // stitched soup, the third points for the paper's candidates.
+  this->Placement =
+    this->Stitching ? TreePlacementPlan(this->Topo, this->Tree_) : TreePlacementPlan();
+  this->ThirdPoints =
+    options.MorphMethod == Method::ShapeSpace && options.MorphReconstruction == Reconstruction::Paper
+    ? ThirdPointIndices(this->Topo, this->Tree_)
+    : std::vector<int>();
   this->Paper = PaperReconstruction(options.CandidateBudget);
   if (options.MorphMethod == Method::DeformationGradient || options.MorphMethod == Method::Refined)
   {

@@ -171,11 +171,6 @@ SupernodalCholesky::~SupernodalCholesky()
   cholmod_finish(&this->Common);
 }
 
-size_t SupernodalCholesky::FactorEntries() const
-{
-  return this->Factor->xsize;
-}
-
 // L y = w for the supernodes listed, in order. Per supernode: the dense
 // triangular solve of its diagonal block, then one update of each row below
 // it (the three coordinates together).
@@ -264,7 +259,7 @@ void SupernodalCholesky::Solve(Points& b, bool parallel) const
   w.rightCols(2 * nTop).setZero();
   // The two parts touch disjoint columns (their top updates go to their own
   // copies), so they may run at once; the arithmetic is the same either way.
-  const bool threads = parallel && n >= ParallelColumns && !this->PartSupernodes[1].empty();
+  const bool threads = parallel && n >= ParallelColumns && this->HasTwoParts();
   const auto bothParts = [threads](const auto& pass) {
     if (threads)
     {

@@ -36,8 +36,6 @@ public:
   /// arithmetic, so the same bits).
   void Solve(Points& b, bool parallel = true) const;
 
-  /// Entries of L held (the supernodes' dense blocks).
-  size_t FactorEntries() const;
   /// Whether the forest was split into two parts (else one part and the top).
   bool HasTwoParts() const { return !this->PartSupernodes[1].empty(); }
 
