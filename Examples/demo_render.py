@@ -7,6 +7,8 @@ import sys
 
 from paraview.simple import *
 
+from demo_view import demo_view
+
 plugin, data, out = sys.argv[1:4]
 LoadPlugin(plugin, remote=False, ns=globals())
 
@@ -15,14 +17,7 @@ target = PLYReader(FileNames=[data + "/horse-gallop-0020.ply"])
 shape = IsometricMorph(Input=source, Target=target)
 linear = IsometricMorph(Input=source, Target=target, Method="Linear")
 
-view = CreateRenderView()
-view.ViewSize = [1400, 600]
-view.OrientationAxesVisibility = 0
-view.Background = [0.78, 0.82, 0.88]
-try:
-    view.UseColorPaletteForBackground = 0
-except AttributeError:
-    pass
+view = demo_view([1400, 600], [0.78, 0.82, 0.88])
 
 shape.UpdatePipeline(0.0)
 bounds = shape.GetDataInformation().GetBounds()

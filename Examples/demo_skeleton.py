@@ -7,6 +7,8 @@ import sys
 
 from paraview.simple import *
 
+from demo_view import demo_view
+
 plugin, data, out = sys.argv[1:4]
 LoadPlugin(plugin, remote=False, ns=globals())
 
@@ -26,14 +28,7 @@ with open(os.path.join(out, "skeleton.pvd"), "w") as pvd:
     pvd.write("\n".join(entries) + "\n  </Collection>\n</VTKFile>\n")
 
 # The strip: five copies of the morph at fixed times, side by side.
-view = CreateRenderView()
-view.ViewSize = [1500, 500]
-view.OrientationAxesVisibility = 0
-view.Background = [0.95, 0.95, 0.95]
-try:
-    view.UseColorPaletteForBackground = 0
-except AttributeError:
-    pass
+view = demo_view([1500, 500], [0.95, 0.95, 0.95])
 times = (0.0, 0.25, 0.5, 0.75, 1.0)
 for k, t in enumerate(times):
     frame = ForceTime(Input=morph, IgnorePipelineTime=1, ForcedTime=t)

@@ -23,22 +23,12 @@ int main()
   dg.MorphMethod = Method::DeformationGradient;
 
   // Rigid motion: every frame keeps S0's edge lengths.
-  const Points moved = test::RigidlyMoved(horse.X);
   for (StitchWeights w : { StitchWeights::Cotangent, StitchWeights::Area, StitchWeights::Uniform })
   {
     MorphOptions options = dg;
     options.Weighting = w;
-    IsometricMorphCore core;
-    core.Setup(horse.X, moved, horse.Cells, options);
-    const Eigen::VectorXd l0 = EdgeLengths(core.Topology(), horse.X);
-    for (int k = 0; k <= 10; ++k)
-    {
-      const double t = k / 10.0;
-      test::CheckAtMost(
-        test::MaxRelativeLengthDeviation(core.Topology(), core.Evaluate(t).Positions, l0), 1e-9,
-        "DeformationGradient (weights " + std::to_string(static_cast<int>(w)) +
-          "): rigid motion keeps lengths at t = " + test::Num(t));
-    }
+    test::CheckRigidMotionKeepsLengths(horse, options, 1e-9,
+      "DeformationGradient (weights " + std::to_string(static_cast<int>(w)) + ")");
   }
 
   // Endpoints of the horse pair.

@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Shared helpers of the core tests: assertions that say what was expected
-// and what came, the bundled data folder, and small mesh utilities.
+// Shared helpers of the core tests: the bundled data folder and small mesh
+// utilities (the assertions are in TestChecks.h, shared with the filter tests).
 #ifndef imorph_TestHelpers_h
 #define imorph_TestHelpers_h
 
 #include "IsometricMorphCore.h"
+#include "TestChecks.h"
 #include "MorphMetrics.h"
 #include "PlyMesh.h"
 
@@ -18,47 +19,6 @@ namespace imorph
 {
 namespace test
 {
-inline int& Failures()
-{
-  static int failures = 0;
-  return failures;
-}
-
-/// Records a failure with a message unless `ok`.
-inline bool Check(bool ok, const std::string& what)
-{
-  if (!ok)
-  {
-    std::cerr << "FAILED: " << what << "\n";
-    ++Failures();
-  }
-  return ok;
-}
-
-inline std::string Num(double v)
-{
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.6g", v);
-  return buf;
-}
-
-/// `value <= bound`, reporting both.
-inline bool CheckAtMost(double value, double bound, const std::string& what)
-{
-  return Check(value <= bound, what + ": expected at most " + Num(bound) + ", got " + Num(value));
-}
-
-inline int Finish(const char* name)
-{
-  if (Failures() == 0)
-  {
-    std::cout << name << ": all checks passed\n";
-    return 0;
-  }
-  std::cerr << name << ": " << Failures() << " check(s) failed\n";
-  return 1;
-}
-
 inline std::string DataFile(const std::string& name)
 {
   return std::string(ISOMETRICMORPH_DATA_DIR) + "/" + name;
@@ -84,6 +44,23 @@ inline Points RigidlyMoved(const Points& x)
   const Eigen::Matrix3d rotation =
     Eigen::AngleAxisd(2.1, Vec3(0.3, -0.5, 0.8).normalized()).toRotationMatrix();
   return (rotation * x).colwise() + Vec3(3.0, -7.0, 11.0);
+}
+
+/// Morphs `mesh` to a rigid motion of itself (RigidlyMoved) with `options`:
+/// every one of 11 frames over [0, 1] must keep the source's edge lengths
+/// to `tolerance`, relative.
+inline void CheckRigidMotionKeepsLengths(
+  const PlyMesh& mesh, const MorphOptions& options, double tolerance, const std::string& label)
+{
+  IsometricMorphCore core;
+  core.Setup(mesh.X, RigidlyMoved(mesh.X), mesh.Cells, options);
+  const Eigen::VectorXd l0 = EdgeLengths(core.Topology(), mesh.X);
+  for (int k = 0; k <= 10; ++k)
+  {
+    const double t = k / 10.0;
+    CheckAtMost(MaxRelativeLengthDeviation(core.Topology(), core.Evaluate(t).Positions, l0), tolerance,
+      label + ": rigid motion keeps lengths at t = " + Num(t));
+  }
 }
 
 inline const char* Name(Reconstruction r)

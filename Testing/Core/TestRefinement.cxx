@@ -37,22 +37,14 @@ int main()
   }
 
   // A rigid motion stays isometric at every t.
-  const Points moved = test::RigidlyMoved(horse.X);
-  IsometricMorphCore rigid;
-  rigid.Setup(horse.X, moved, horse.Cells, Refined(5));
-  const Eigen::VectorXd l0 = EdgeLengths(rigid.Topology(), horse.X);
-  for (int k = 0; k <= 10; ++k)
-  {
-    const double t = k / 10.0;
-    test::CheckAtMost(test::MaxRelativeLengthDeviation(rigid.Topology(), rigid.Evaluate(t).Positions, l0),
-      1e-9, "Refined: rigid motion keeps lengths at t = " + test::Num(t));
-  }
+  test::CheckRigidMotionKeepsLengths(horse, Refined(5), 1e-9, "Refined");
 
   // Fixed point: iterating from the exact answer of an isometric pair leaves it.
   {
     MorphOptions options = Refined(0);
     IsometricMorphCore pair;
-    pair.Setup(horse.X, moved, horse.Cells, options);
+    pair.Setup(horse.X, test::RigidlyMoved(horse.X), horse.Cells, options);
+    const Eigen::VectorXd l0 = EdgeLengths(pair.Topology(), horse.X);
     DeformationGradientMorph start;
     start.Setup(pair.Topology(), pair.Source(), pair.AlignedTarget(), StitchWeights::Uniform);
     Points x = pair.Source();

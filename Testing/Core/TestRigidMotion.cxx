@@ -12,22 +12,12 @@ using namespace imorph;
 int main()
 {
   const PlyMesh horse = ReadPly(test::DataFile("horse-gallop-0001.ply"));
-  const Points moved = test::RigidlyMoved(horse.X);
   for (Reconstruction r : { Reconstruction::LeastSquares, Reconstruction::Paper })
   {
     MorphOptions options;
     options.MorphReconstruction = r;
-    IsometricMorphCore core;
-    core.Setup(horse.X, moved, horse.Cells, options);
-    const Eigen::VectorXd l0 = EdgeLengths(core.Topology(), horse.X);
-    for (int k = 0; k <= 10; ++k)
-    {
-      const double t = k / 10.0;
-      const MorphFrame f = core.Evaluate(t);
-      const double dev = test::MaxRelativeLengthDeviation(core.Topology(), f.Positions, l0);
-      test::CheckAtMost(dev, r == Reconstruction::LeastSquares ? 1e-9 : 1e-8,
-        std::string(test::Name(r)) + ": max relative edge-length change at t = " + test::Num(t));
-    }
+    test::CheckRigidMotionKeepsLengths(
+      horse, options, r == Reconstruction::LeastSquares ? 1e-9 : 1e-8, test::Name(r));
   }
   return test::Finish("TestRigidMotion");
 }

@@ -9,6 +9,7 @@ foreach (test IN LISTS vtk_tests)
   target_link_libraries(${test} PRIVATE
     IsometricMorph::IsometricMorphFilters VTK::IOPLY VTK::IOXML VTK::FiltersCore VTK::FiltersGeneral VTK::CommonTransforms
     VTK::CommonExecutionModel VTK::CommonDataModel)
+  target_include_directories(${test} PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Core") # TestChecks.h
   target_compile_definitions(${test} PRIVATE ISOMETRICMORPH_DATA_DIR="${ISOMETRICMORPH_DATA_DIR}")
   vtk_module_autoinit(TARGETS ${test} MODULES VTK::IOPLY VTK::IOXML)
   add_test(NAME Filter.${test} COMMAND ${test})

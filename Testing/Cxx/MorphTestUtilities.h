@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Helpers for the VTK-level tests: an error observer that keeps the text of
-// the last error, readers for the bundled poses, and assertion reporting.
+// the last error, readers for the bundled poses, and the shared assertions
+// (TestChecks.h) as test::Check and test::Finish.
 #ifndef MorphTestUtilities_h
 #define MorphTestUtilities_h
+
+#include "TestChecks.h"
 
 #include "vtkCommand.h"
 #include "vtkMath.h"
@@ -17,6 +20,8 @@
 #include <iostream>
 #include <string>
 
+namespace test = imorph::test;
+
 /// Keeps the message of the last ErrorEvent it observed.
 class ErrorCapture : public vtkCommand
 {
@@ -30,33 +35,6 @@ public:
   std::string Message;
   int Count = 0;
 };
-
-inline int& TestFailures()
-{
-  static int failures = 0;
-  return failures;
-}
-
-inline bool Expect(bool ok, const std::string& what)
-{
-  if (!ok)
-  {
-    std::cerr << "FAILED: " << what << "\n";
-    ++TestFailures();
-  }
-  return ok;
-}
-
-inline int TestResult(const char* name)
-{
-  if (TestFailures())
-  {
-    std::cerr << name << ": " << TestFailures() << " check(s) failed\n";
-    return 1;
-  }
-  std::cout << name << ": all checks passed\n";
-  return 0;
-}
 
 /// A deep copy, to compare an input before and after.
 inline vtkSmartPointer<vtkPolyData> DeepCopyOf(vtkPolyData* pd)

@@ -114,8 +114,8 @@ int main()
   const double camelRms = RmsError(camelMid, camel0, camelEnd, 0.5);
   const double horseRms = RmsError(horseMid, horse0, horseEnd, 0.5);
   std::cout << "camel RMS edge error " << camelRms << ", horse " << horseRms << "\n";
-  Expect(Finite(camelMid), "camel: finite points");
-  Expect(camelRms <= horseRms, "camel morphs no worse than the horse");
+  test::Check(Finite(camelMid), "camel: finite points");
+  test::Check(camelRms <= horseRms, "camel morphs no worse than the horse");
 
   // Several components: the hand and, beside it, the horse, in one input.
   const double handRms = RmsError(Morph(hand0, hand1, 0.5), hand0, Morph(hand0, hand1, 1.0), 0.5);
@@ -128,13 +128,13 @@ int main()
   both1->Update();
   auto bothMid = Morph(both0->GetOutput(), both1->GetOutput(), 0.5);
   auto bothEnd = Morph(both0->GetOutput(), both1->GetOutput(), 1.0);
-  Expect(Finite(bothMid), "two components: finite points");
+  test::Check(Finite(bothMid), "two components: finite points");
   const vtkIdType handCells = hand0->GetNumberOfCells();
   const double handPart = RmsError(bothMid, both0->GetOutput(), bothEnd, 0.5, 0, handCells);
   const double horsePart = RmsError(bothMid, both0->GetOutput(), bothEnd, 0.5, handCells);
   std::cout << "components: hand " << handPart << " (alone " << handRms << "), horse " << horsePart
             << " (alone " << horseRms << ")\n";
-  Expect(handPart <= 1.5 * handRms + 1e-12 && horsePart <= 1.5 * horseRms + 1e-12,
+  test::Check(handPart <= 1.5 * handRms + 1e-12 && horsePart <= 1.5 * horseRms + 1e-12,
     "each component within the error bound of the clean mesh");
 
   // A non-manifold vertex: a second copy of the hand that shares only its
@@ -171,8 +171,8 @@ int main()
   auto bowtieMid = Morph(bowtie0, bowtie1, 0.5);
   const double bowtieRms = RmsError(bowtieMid, bowtie0, Morph(bowtie0, bowtie1, 1.0), 0.5);
   std::cout << "non-manifold vertex: " << bowtieRms << " (clean " << handRms << ")\n";
-  Expect(Finite(bowtieMid), "non-manifold vertex: finite points");
-  Expect(bowtieRms <= 1.5 * handRms, "non-manifold vertex: clean error bound");
+  test::Check(Finite(bowtieMid), "non-manifold vertex: finite points");
+  test::Check(bowtieRms <= 1.5 * handRms, "non-manifold vertex: clean error bound");
 
   // Degenerate triangles and duplicate points: a copy of point 0 and a
   // zero-area triangle on it, and a duplicate of triangle 5.
@@ -197,15 +197,15 @@ int main()
   const double dirtyRms =
     RmsError(dirtyMid, dirty0, Morph(dirty0, dirty1, 1.0), 0.5, 0, handCells);
   std::cout << "degenerate + duplicate: " << dirtyRms << " (clean " << handRms << ")\n";
-  Expect(Finite(dirtyMid), "degenerate triangle, duplicate point and triangle: finite points");
-  Expect(dirtyRms <= 1.5 * handRms, "degenerate triangle, duplicate point and triangle: clean error bound");
+  test::Check(Finite(dirtyMid), "degenerate triangle, duplicate point and triangle: finite points");
+  test::Check(dirtyRms <= 1.5 * handRms, "degenerate triangle, duplicate point and triangle: clean error bound");
 
   // Identical poses: the morph is constant.
   for (double t : { 0.3, 0.8 })
   {
     auto same = Morph(hand0, hand0, t);
     const double worst = MaxPointDistance(same, hand0);
-    Expect(worst < 1e-6 * hand0->GetLength(), "identical poses: constant morph at t = " + std::to_string(t));
+    test::Check(worst < 1e-6 * hand0->GetLength(), "identical poses: constant morph at t = " + std::to_string(t));
   }
 
   // A mirrored target: alignment cannot reflect, so normals turn by nearly
@@ -217,18 +217,18 @@ int main()
   mirrored->SetTransform(mirror);
   mirrored->Update();
   auto flipped = Morph(hand0, mirrored->GetOutput(), 0.5);
-  Expect(Finite(flipped) && flipped->GetNumberOfPoints() == hand0->GetNumberOfPoints(),
+  test::Check(Finite(flipped) && flipped->GetNumberOfPoints() == hand0->GetNumberOfPoints(),
     "mirrored target: finite points");
 
   // Extrapolation is clamped: t = 1.7 holds S(1), t = -0.4 holds S(0).
-  Expect(SameBits(Morph(hand0, hand1, 1.7), Morph(hand0, hand1, 1.0)), "t = 1.7 gives S(1)");
-  Expect(SameBits(Morph(hand0, hand1, -0.4), Morph(hand0, hand1, 0.0)), "t = -0.4 gives S(0)");
+  test::Check(SameBits(Morph(hand0, hand1, 1.7), Morph(hand0, hand1, 1.0)), "t = 1.7 gives S(1)");
+  test::Check(SameBits(Morph(hand0, hand1, -0.4), Morph(hand0, hand1, 0.0)), "t = -0.4 gives S(0)");
 
   // The inputs are untouched, and the same inputs give bit-identical output.
   auto before0 = Copy(horse0), before1 = Copy(horse1);
   auto first = Morph(horse0, horse1, 0.35);
   auto second = Morph(horse0, horse1, 0.35);
-  Expect(SameBits(horse0, before0) && SameBits(horse1, before1), "inputs untouched");
-  Expect(SameBits(first, second), "bit-identical output for the same inputs");
-  return TestResult("TestHardCases");
+  test::Check(SameBits(horse0, before0) && SameBits(horse1, before1), "inputs untouched");
+  test::Check(SameBits(first, second), "bit-identical output for the same inputs");
+  return test::Finish("TestHardCases");
 }

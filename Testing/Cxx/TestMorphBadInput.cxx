@@ -38,13 +38,13 @@ void ExpectError(const char* name, vtkPolyData* source, vtkPolyData* target, con
   }
   morph->Update();
   std::cout << name << ": " << errors.Get()->Message << "\n";
-  Expect(errors.Get()->Message.find(expected) != std::string::npos,
+  test::Check(errors.Get()->Message.find(expected) != std::string::npos,
     std::string(name) + ": expected an error containing '" + expected + "', got '" +
       errors.Get()->Message + "'");
-  Expect(morph->GetOutput()->GetNumberOfPoints() == 0 && morph->GetOutput()->GetNumberOfCells() == 0,
+  test::Check(morph->GetOutput()->GetNumberOfPoints() == 0 && morph->GetOutput()->GetNumberOfCells() == 0,
     std::string(name) + ": expected an empty output");
-  Expect(SamePoints(source, sourceBefore), std::string(name) + ": source untouched");
-  Expect(!target || SamePoints(target, targetBefore), std::string(name) + ": target untouched");
+  test::Check(SamePoints(source, sourceBefore), std::string(name) + ": source untouched");
+  test::Check(!target || SamePoints(target, targetBefore), std::string(name) + ": target untouched");
 }
 }
 
@@ -100,9 +100,9 @@ int main()
     morph->SetInputData(0, horse0);
     morph->SetTargetData(horse1);
     morph->UpdateTimeStep(std::nan(""));
-    Expect(errors->Message.find("the requested time nan is not finite") != std::string::npos,
+    test::Check(errors->Message.find("the requested time nan is not finite") != std::string::npos,
       "non-finite time: expected an error naming it, got '" + errors->Message + "'");
-    Expect(morph->GetOutput()->GetNumberOfPoints() == 0, "non-finite time: empty output");
+    test::Check(morph->GetOutput()->GetNumberOfPoints() == 0, "non-finite time: empty output");
   }
 
   // After errors, good input works again with the same filter object.
@@ -114,6 +114,6 @@ int main()
   morph->Update();
   morph->SetTargetData(horse1);
   morph->Update();
-  Expect(morph->GetOutput()->GetNumberOfPoints() == 8431, "the filter recovers once the input is fixed");
-  return TestResult("TestMorphBadInput");
+  test::Check(morph->GetOutput()->GetNumberOfPoints() == 8431, "the filter recovers once the input is fixed");
+  return test::Finish("TestMorphBadInput");
 }

@@ -53,18 +53,18 @@ int main()
   morph->UpdateInformation();
   vtkInformation* info = morph->GetOutputInformation(0);
   const int n = info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
-  Expect(n == 21, "21 time steps by default, got " + std::to_string(n));
+  test::Check(n == 21, "21 time steps by default, got " + std::to_string(n));
   const double* steps = info->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
   for (int i = 0; i < n; ++i)
   {
-    Expect(std::abs(steps[i] - i / 20.0) < 1e-15, "time step " + std::to_string(i) + " is i / 20");
+    test::Check(std::abs(steps[i] - i / 20.0) < 1e-15, "time step " + std::to_string(i) + " is i / 20");
   }
   const double* range = info->Get(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
-  Expect(range && range[0] == 0.0 && range[1] == 1.0, "time range [0, 1]");
+  test::Check(range && range[0] == 0.0 && range[1] == 1.0, "time range [0, 1]");
 
   morph->SetNumberOfTimeSteps(5);
   morph->UpdateInformation();
-  Expect(morph->GetOutputInformation(0)->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()) == 5,
+  test::Check(morph->GetOutputInformation(0)->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()) == 5,
     "NumberOfTimeSteps = 5 reports 5 steps");
 
   morph->UpdateTimeStep(0.0);
@@ -72,23 +72,23 @@ int main()
   start->DeepCopy(morph->GetOutput());
   morph->UpdateTimeStep(0.5);
   vtkPolyData* mid = morph->GetOutput();
-  Expect(mid->GetNumberOfPoints() == 8431, "the output has the source's points");
-  Expect(mid->GetNumberOfCells() == 16843, "the output has the source's cells");
-  Expect(mid->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()) == 0.5, "DATA_TIME_STEP is 0.5");
+  test::Check(mid->GetNumberOfPoints() == 8431, "the output has the source's points");
+  test::Check(mid->GetNumberOfCells() == 16843, "the output has the source's cells");
+  test::Check(mid->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()) == 0.5, "DATA_TIME_STEP is 0.5");
   vtkDataArray* t = mid->GetFieldData()->GetArray("MorphTime");
-  Expect(t && t->GetTuple1(0) == 0.5, "field MorphTime is 0.5");
+  test::Check(t && t->GetTuple1(0) == 0.5, "field MorphTime is 0.5");
   const double moved = MaxPointDistance(mid, start);
-  Expect(moved > 0.05, "t = 0.5 differs from t = 0 (max displacement " + std::to_string(moved) + ")");
+  test::Check(moved > 0.05, "t = 0.5 differs from t = 0 (max displacement " + std::to_string(moved) + ")");
   const double startError = MaxPointDistance(start, horse0);
-  Expect(startError < 1e-6, "t = 0 reproduces the source (max distance " + std::to_string(startError) + ")");
+  test::Check(startError < 1e-6, "t = 0 reproduces the source (max distance " + std::to_string(startError) + ")");
 
   vtkDataArray* deviation = mid->GetCellData()->GetArray("EdgeLengthDeviation");
   vtkDataArray* spread = mid->GetPointData()->GetArray("ReconstructionSpread");
-  Expect(deviation && deviation->GetNumberOfTuples() == 16843, "cell array EdgeLengthDeviation");
-  Expect(spread && spread->GetNumberOfTuples() == 8431, "point array ReconstructionSpread");
+  test::Check(deviation && deviation->GetNumberOfTuples() == 16843, "cell array EdgeLengthDeviation");
+  test::Check(spread && spread->GetNumberOfTuples() == 8431, "point array ReconstructionSpread");
   if (deviation && spread)
   {
-    Expect(deviation->GetRange()[1] > 0.0, "the horse is not exactly isometric: some deviation");
+    test::Check(deviation->GetRange()[1] > 0.0, "the horse is not exactly isometric: some deviation");
   }
   // The least-squares shape space spreads its triangle copies; the default
   // (refined) morph has none.
@@ -98,7 +98,7 @@ int main()
   shapeSpace->SetMethodToShapeSpace();
   shapeSpace->Update();
   vtkDataArray* copies = shapeSpace->GetOutput()->GetPointData()->GetArray("ReconstructionSpread");
-  Expect(copies && copies->GetRange()[1] > 0.0, "ShapeSpace: some spread of triangle copies");
+  test::Check(copies && copies->GetRange()[1] > 0.0, "ShapeSpace: some spread of triangle copies");
 
   // No requested time: MorphTime is used.
   vtkNew<vtkIsometricMorph> plain;
@@ -107,14 +107,14 @@ int main()
   plain->SetMorphTime(0.25);
   plain->Update();
   vtkDataArray* pt = plain->GetOutput()->GetFieldData()->GetArray("MorphTime");
-  Expect(pt && pt->GetTuple1(0) == 0.25, "without a requested time MorphTime is used");
+  test::Check(pt && pt->GetTuple1(0) == 0.25, "without a requested time MorphTime is used");
 
   // Paper reports its candidate counts.
   plain->SetMethodToShapeSpace();
   plain->SetReconstructionToPaper();
   plain->Update();
   vtkDataArray* counts = plain->GetOutput()->GetFieldData()->GetArray("MaxCandidatesPerPoint");
-  Expect(counts && counts->GetTuple1(0) > 1e6, "Paper reports compounding candidate counts");
+  test::Check(counts && counts->GetTuple1(0) > 1e6, "Paper reports compounding candidate counts");
   // Progress reaches the progress bar, and an abort leaves an empty output.
   vtkNew<vtkIsometricMorph> watched;
   watched->SetInputData(0, horse0);
@@ -122,15 +122,15 @@ int main()
   vtkNew<ProgressCount> progress;
   watched->AddObserver(vtkCommand::ProgressEvent, progress);
   watched->Update();
-  Expect(progress->Count >= 3, "progress reported during setup and frame (" +
+  test::Check(progress->Count >= 3, "progress reported during setup and frame (" +
       std::to_string(progress->Count) + " events)");
-  Expect(progress->Last == 1.0, "progress ends at 1");
+  test::Check(progress->Last == 1.0, "progress ends at 1");
   vtkNew<vtkIsometricMorph> aborted;
   aborted->SetInputData(0, horse0);
   aborted->SetTargetData(horse1);
   vtkNew<AbortOnProgress> stopper;
   aborted->AddObserver(vtkCommand::ProgressEvent, stopper);
   aborted->Update();
-  Expect(aborted->GetOutput()->GetNumberOfPoints() == 0, "an aborted update leaves an empty output");
-  return TestResult("TestMorphTimeSteps");
+  test::Check(aborted->GetOutput()->GetNumberOfPoints() == 0, "an aborted update leaves an empty output");
+  return test::Finish("TestMorphTimeSteps");
 }

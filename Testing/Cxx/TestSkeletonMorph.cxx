@@ -50,9 +50,9 @@ void ExpectRefused(const char* name, vtkPolyData* a, vtkPolyData* b, const std::
   morph->SetInputData(0, a);
   morph->SetTargetData(b);
   morph->Update();
-  Expect(errors->Message.find(expected) != std::string::npos,
+  test::Check(errors->Message.find(expected) != std::string::npos,
     std::string(name) + ": expected an error containing '" + expected + "', got '" + errors->Message + "'");
-  Expect(morph->GetOutput()->GetNumberOfPoints() == 0, std::string(name) + ": empty output");
+  test::Check(morph->GetOutput()->GetNumberOfPoints() == 0, std::string(name) + ": empty output");
 }
 }
 
@@ -60,7 +60,7 @@ int main()
 {
   auto s0 = ReadSkeleton("skeleton-walk-0000.vtp");
   auto s1 = ReadSkeleton("skeleton-walk-0240.vtp");
-  Expect(s0->GetNumberOfPoints() == 30 && s0->GetNumberOfLines() == 29, "the walk has 30 joints, 29 bones");
+  test::Check(s0->GetNumberOfPoints() == 30 && s0->GetNumberOfLines() == 29, "the walk has 30 joints, 29 bones");
   // Joint ids as point data, to see them pass through.
   vtkNew<vtkIntArray> ids;
   ids->SetName("JointId");
@@ -101,13 +101,13 @@ int main()
     }
   }
   std::cout << "worst relative bone-length error over 11 frames: " << worstLength << "\n";
-  Expect(worstLength <= 1e-9, "every bone has its interpolated length to 1e-9");
+  test::Check(worstLength <= 1e-9, "every bone has its interpolated length to 1e-9");
 
   morph->UpdateTimeStep(0.0);
   const double startError = MaxPointDistance(morph->GetOutput(), s0);
-  Expect(startError <= 1e-9 * size, "S(0) reproduces frame 0");
+  test::Check(startError <= 1e-9 * size, "S(0) reproduces frame 0");
   vtkDataArray* passed = morph->GetOutput()->GetPointData()->GetArray("JointId");
-  Expect(passed && passed->GetNumberOfTuples() == 30 && passed->GetTuple1(7) == 107,
+  test::Check(passed && passed->GetNumberOfTuples() == 30 && passed->GetTuple1(7) == 107,
     "point data of the source passes through");
 
   // S(1) is the aligned target: same shape as frame 240 (distances between all joints).
@@ -119,7 +119,7 @@ int main()
       shapeError = std::max(shapeError, std::abs(Distance(end, i, j) - Distance(s1, i, j)));
     }
   }
-  Expect(shapeError <= 1e-9 * size, "S(1) is frame 240 rigidly moved");
+  test::Check(shapeError <= 1e-9 * size, "S(1) is frame 240 rigidly moved");
 
   // Continuity over 101 frames.
   std::vector<double> steps;
@@ -140,8 +140,8 @@ int main()
     largest = std::max(largest, d);
   }
   std::cout << "largest joint step " << largest << ", mean " << mean << "\n";
-  Expect(largest <= 3.0 * mean, "largest step at most 3 x the mean step");
-  Expect(mean > 0.0, "the skeleton moves");
+  test::Check(largest <= 3.0 * mean, "largest step at most 3 x the mean step");
+  test::Check(mean > 0.0, "the skeleton moves");
 
   // Refusals. A cycle: one more bone closing a loop.
   vtkNew<vtkPolyData> cyclic0, cyclic1;
@@ -164,5 +164,5 @@ int main()
 
   auto hand = ReadPose("hand-0.ply");
   ExpectRefused("point counts", s0, hand, "30 points but Target (port 1, target pose) has 1515");
-  return TestResult("TestSkeletonMorph");
+  return test::Finish("TestSkeletonMorph");
 }
