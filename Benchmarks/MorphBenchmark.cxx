@@ -5,10 +5,12 @@
 // memory, the metrics of SPEC.md at t = 0.25, 0.5, 0.75 and Q/Q* over 11
 // frames; and, for scale, the bare vtkPolyDataNormals pass on the same mesh
 // with the same vtkSMPTools backend. Prints one line and appends a CSV row.
+// --timing-only skips the metrics and writes only the times (the rows of
+// the benchmark's interleaved scaling rounds).
 //
 //   MorphBenchmark --mesh NAME SOURCE.ply TARGET.ply --method METHOD
 //                  [--frames 20] [--solver cholmod|ldlt] [--csv FILE]
-//                  [--iterations N] [--normal-weight W]
+//                  [--iterations N] [--normal-weight W] [--timing-only]
 // METHOD: Linear, LeastSquares, Paper (ShapeSpace reconstructions),
 // DeformationGradient, Refined (the default morph; N and W its settings).
 #include "IsometricMorphCore.h"
@@ -96,6 +98,13 @@ double Field(vtkPolyData* pd, const char* name)
   vtkDataArray* a = pd->GetFieldData()->GetArray(name);
   return a ? a->GetTuple1(0) : 0.0;
 }
+
+// A CSV file gets its header only when it is new.
+bool IsEmptyOrMissing(const std::string& path)
+{
+  std::ifstream probe(path);
+  return !probe.good() || probe.peek() == std::ifstream::traits_type::eof();
+}
 }
 
 int main(int argc, char* argv[])
@@ -104,6 +113,7 @@ int main(int argc, char* argv[])
   int frames = 20;
   int iterations = -1;       // Refined: -1 keeps the filter's default
   double normalWeight = 0.0; // Refined: pull toward the SLERP normals
+  bool timingOnly = false;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -137,12 +147,16 @@ int main(int argc, char* argv[])
     {
       solver = argv[++i];
     }
+    else if (a == "--timing-only")
+    {
+      timingOnly = true;
+    }
   }
   if (mesh.empty())
   {
     std::cerr << "usage: " << argv[0]
               << " --mesh NAME SOURCE.ply TARGET.ply --method METHOD [--frames N]"
-                 " [--solver cholmod|ldlt] [--csv FILE]\n";
+                 " [--solver cholmod|ldlt] [--csv FILE] [--timing-only]\n";
     return 2;
   }
   if (!solver.empty())
@@ -221,6 +235,23 @@ int main(int argc, char* argv[])
   }
   const double frame = Median(times);
   const double normalsPass = Median(normalsTimes);
+  if (timingOnly)
+  {
+    std::printf("%-12s %-20s %8lld tris  frame %9.5f s (%5.2f normals)  [timing only]\n",
+      mesh.c_str(), method.c_str(), triangles, frame, frame / normalsPass);
+    if (!csv.empty())
+    {
+      const bool fresh = IsEmptyOrMissing(csv);
+      std::ofstream out(csv, std::ios::app);
+      if (fresh)
+      {
+        out << "mesh,method,triangles,normals_s,setup_s,frame_s\n";
+      }
+      out << mesh << "," << method << "," << triangles << "," << normalsPass << "," << setup << ","
+          << frame << "\n";
+    }
+    return 0;
+  }
 
   // Metrics against the same alignment the filter uses.
   const imorph::MeshTopology topo =
@@ -267,9 +298,7 @@ int main(int argc, char* argv[])
 
   if (!csv.empty())
   {
-    std::ifstream probe(csv);
-    const bool fresh = !probe.good() || probe.peek() == std::ifstream::traits_type::eof();
-    probe.close();
+    const bool fresh = IsEmptyOrMissing(csv);
     std::ofstream out(csv, std::ios::app);
     if (fresh)
     {

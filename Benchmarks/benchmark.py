@@ -6,7 +6,8 @@ peak memory is its own), collects the CSV rows and writes the report
     benchmark.py --build build --shared ../shared/data --report Documentation/benchmark
     benchmark.py --build build --quick --out /tmp/bench   # small meshes, few frames
 
---report-only CSV regenerates the report from an existing results file.
+--report-only CSV regenerates the report from an existing results file (and
+the scaling rounds from scaling.csv beside it, when present).
 """
 import argparse
 import csv
@@ -30,6 +31,11 @@ REAL = [
 ]
 QUICK = [("hand", "hand-0.ply", "hand-20.ply"), ("cactus", "cactus-0.ply", "cactus-18.ply")]
 SUBDIVIDED = [("elephant-x1", 1), ("elephant-x2", 2)]
+# The ShapeSpace growth target compares two sizes. Measured in processes
+# minutes apart, the ratio mostly measured this VM's drift, so the two sizes
+# are also timed in adjacent pairs, round after round (scaling.csv).
+SCALING_ROUNDS = 5
+SCALING_FIELDS = ["mesh", "method", "triangles", "normals_s", "setup_s", "frame_s"]
 FIELDS_REQUIRED = ["mesh", "method", "triangles", "backend", "solver", "normals_s", "setup_s",
                    "frame_s", "peak_MB", "q_ratio", "endpoint_error", "rms_length@0.5"]
 
@@ -56,6 +62,41 @@ def measure(build, out_csv, mesh, source, target, method, frames, solver=None, i
     if normal_weight:
         cmd += ["--normal-weight", str(normal_weight)]
     run(cmd)
+
+
+def scaling_rounds(build, out_csv, small, large, rounds, frames):
+    """Times LeastSquares on the small and then the large pair, `rounds` times."""
+    for _ in range(rounds):
+        for mesh, source, target in (small, large):
+            run([os.path.join(build, "bin", "MorphBenchmark"), "--mesh", mesh, source, target,
+                 "--method", "LeastSquares", "--frames", str(frames), "--csv", out_csv, "--timing-only"])
+
+
+def read_scaling(path):
+    """The rounds of scaling.csv as (small row, large row) pairs, in order;
+    raises ValueError on anything malformed."""
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    for i, row in enumerate(rows):
+        for key in SCALING_FIELDS:
+            if row.get(key, "") == "":
+                raise ValueError("%s row %d: missing %s" % (path, i + 1, key))
+        for key in ("triangles", "normals_s", "setup_s", "frame_s"):
+            row[key] = float(row[key])
+            if not math.isfinite(row[key]) or row[key] <= 0:
+                raise ValueError("%s row %d: %s is not a positive number" % (path, i + 1, key))
+    if not rows or len(rows) % 2:
+        raise ValueError("%s: %d rows, expected pairs of rounds" % (path, len(rows)))
+    pairs = list(zip(rows[0::2], rows[1::2]))
+    for small, large in pairs:
+        if small["mesh"] != pairs[0][0]["mesh"] or large["mesh"] != pairs[0][1]["mesh"]:
+            raise ValueError("%s: rounds do not alternate the same two meshes" % path)
+    return pairs
+
+
+def median(values):
+    v = sorted(values)
+    return 0.5 * (v[(len(v) - 1) // 2] + v[len(v) // 2])
 
 
 def sweep(build, out_csv, mesh, source, target, frames):
@@ -142,7 +183,7 @@ def machine():
     return "%s, %d cores" % (cpu, os.cpu_count() or 1)
 
 
-def write_report(rows, report_dir, command):
+def write_report(rows, report_dir, command, rounds=None):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -252,6 +293,30 @@ def write_report(rows, report_dir, command):
                 fmt(r["peak_MB"] * 1024 / r["triangles"], 3)))
 
     big1, big2 = "elephant-x1", "elephant-x2"
+    ls1 = next((r for r in rows if r["mesh"] == big1 and r["method"] == "LeastSquares"
+                and r["solver"] != "ldlt"), None)
+    ls2 = next((r for r in rows if r["mesh"] == big2 and r["method"] == "LeastSquares"
+                and r["solver"] != "ldlt"), None)
+    if rounds:
+        small, large = rounds[0][0], rounds[0][1]
+        ratios = [b["frame_s"] / a["frame_s"] for a, b in rounds]
+        lines += ["", "## Growth of the ShapeSpace frame with size", "",
+                  "How the LeastSquares frame grows from %s (%d triangles) to %s (%d triangles), %.2f times" % (
+                      small["mesh"], small["triangles"], large["mesh"], large["triangles"],
+                      large["triangles"] / small["triangles"]),
+                  "the triangles. This virtual machine's speed drifts by tens of percent within minutes, so two",
+                  "processes run minutes apart (the table above) compare the machine as much as the code. The",
+                  "benchmark therefore also times the two sizes in adjacent pairs, %d rounds of one process each" % len(rounds),
+                  "(as many frames as above, the normals passes interleaved the same way, metrics skipped), and the target",
+                  "is checked on the median of the rounds' ratios.", "",
+                  "| round | %s frame (s) | %s frame (s) | ratio |" % (small["mesh"], large["mesh"]),
+                  "|---|---|---|---|"]
+        for k, ((a, b), q) in enumerate(zip(rounds, ratios)):
+            lines.append("| %d | %s | %s | %s |" % (k + 1, fmt(a["frame_s"]), fmt(b["frame_s"]), fmt(q, 3)))
+        lines += ["", "Median ratio %s (range %s to %s)." % (fmt(median(ratios), 3), fmt(min(ratios), 3),
+                                                            fmt(max(ratios), 3))]
+        if ls1 and ls2:
+            lines[-1] += " The single pair of the table above gives %s." % fmt(ls2["frame_s"] / ls1["frame_s"], 3)
     checks = []
 
     def check(label, value, bound):
@@ -259,14 +324,11 @@ def write_report(rows, report_dir, command):
             checks.append("| %s | %s | %s | %s |" % (label, fmt(value, 3), fmt(bound, 3),
                                                     "yes" if value <= bound else "**no**"))
 
-    ls1 = find(rows, big1, "LeastSquares", None)
-    ls1 = next((r for r in rows if r["mesh"] == big1 and r["method"] == "LeastSquares"
-                and r["solver"] != "ldlt"), ls1)
-    ls2 = next((r for r in rows if r["mesh"] == big2 and r["method"] == "LeastSquares"
-                and r["solver"] != "ldlt"), None)
     dg1 = find(rows, big1, "DeformationGradient")
-    if ls1 and ls2:
-        check("ShapeSpace frame time 1.35M / 338k", ls2["frame_s"] / ls1["frame_s"], 4.5)
+    if rounds:
+        check("ShapeSpace frame time %s / %s (median of %d adjacent rounds)" % (
+            rounds[0][1]["mesh"], rounds[0][0]["mesh"], len(rounds)),
+            median([b["frame_s"] / a["frame_s"] for a, b in rounds]), 4.5)
     if ls1:
         check("ShapeSpace frame / normals pass at 338k", ls1["frame_s"] / ls1["normals_s"], 1.0)
         check("ShapeSpace setup / normals pass at 338k", ls1["setup_s"] / ls1["normals_s"], 10.0)
@@ -405,12 +467,16 @@ def main():
     report = a.report or a.out
     if a.report_only:
         rows = read_rows(a.report_only)
-        write_report(rows, report, "./run.sh bench")
+        scaling = os.path.join(os.path.dirname(os.path.abspath(a.report_only)), "scaling.csv")
+        write_report(rows, report, "./run.sh bench",
+                     read_scaling(scaling) if os.path.exists(scaling) else None)
         return 0
     os.makedirs(a.out, exist_ok=True)
     results = os.path.join(a.out, "results.csv")
-    if os.path.exists(results):
-        os.remove(results)
+    scaling = os.path.join(a.out, "scaling.csv")
+    for stale in (results, scaling):
+        if os.path.exists(stale):
+            os.remove(stale)
     if a.quick:
         for mesh, s, t in QUICK:
             for meth in METHODS:
@@ -418,6 +484,9 @@ def main():
         sweep(a.build, results, "hand", os.path.join(a.data, "hand-0.ply"), os.path.join(a.data, "hand-20.ply"), 3)
         measure(a.build, results, "hand", os.path.join(a.data, "hand-0.ply"),
                 os.path.join(a.data, "hand-20.ply"), "LeastSquares", 3, solver="ldlt")
+        # Two rounds on the two bundled pairs: only that the rounds run and parse.
+        scaling_rounds(a.build, scaling, *[(m, os.path.join(a.data, s), os.path.join(a.data, t))
+                                           for m, s, t in QUICK], 2, 3)
     else:
         for mesh, s, t in REAL:
             for meth in METHODS:
@@ -432,17 +501,21 @@ def main():
             if mesh == "elephant-x1":
                 sweep(a.build, results, mesh, src, tgt, 20)
             measure(a.build, results, mesh, src, tgt, "LeastSquares", 20, solver="ldlt")
+        scaling_rounds(a.build, scaling, *[(m, *subdivide(a.shared, a.out, m, levels))
+                                           for m, levels in SUBDIVIDED], SCALING_ROUNDS, 20)
     rows = read_rows(results)
     expected = {(m, meth) for m, _, _ in (QUICK if a.quick else REAL) for meth in METHODS}
     missing = expected - {(r["mesh"], r["method"]) for r in rows}
     if missing:
         print("missing results:", sorted(missing))
         return 1
-    write_report(rows, report, "./run.sh bench")
+    rounds = read_scaling(scaling)
+    write_report(rows, report, "./run.sh bench", rounds)
     if not a.quick:
         import shutil
         shutil.copy(results, os.path.join(report, "results.csv"))
-    print("benchmark: %d results parsed" % len(rows))
+        shutil.copy(scaling, os.path.join(report, "scaling.csv"))
+    print("benchmark: %d results parsed, %d scaling rounds" % (len(rows), len(rounds)))
     return 0
 
 
