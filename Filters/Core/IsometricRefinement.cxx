@@ -38,12 +38,12 @@ void RefineTowardShapeSpace(const MeshTopology& topo, const DeformationGradientM
         // The plane of the fit: the current triangle's, pulled toward the
         // interpolated normal when asked.
         const Vec3 nc = current[0].cross(-current[2]);
-        Vec3 n = UnitOr(nc, pull ? Vec3(normals.col(g)) : AnyPerpendicular(current[0]));
+        Vec3 n = pull ? UnitOr(nc, normals.col(g)) : UnitOrPerpendicular(nc, current[0]);
         if (pull)
         {
           n = UnitOr(n + options.NormalWeight * normals.col(g), n);
         }
-        const Vec3 u = UnitOr(current[0] - current[0].dot(n) * n, AnyPerpendicular(n));
+        const Vec3 u = UnitOrPerpendicular(current[0] - current[0].dot(n) * n, n);
         const Vec3 v = n.cross(u);
         // 2D Procrustes in that plane: the angle maximising sum c_k . R T_k.
         double cosSum = 0.0, sinSum = 0.0;
@@ -53,7 +53,9 @@ void RefineTowardShapeSpace(const MeshTopology& topo, const DeformationGradientM
           cosSum += target[k].x() * cx + target[k].y() * cy;
           sinSum += target[k].x() * cy - target[k].y() * cx;
         }
-        const double r = std::hypot(cosSum, sinSum);
+        // Sums of squared lengths: far from overflow, so no std::hypot (its
+        // care for the extremes was 4% of a refined frame).
+        const double r = std::sqrt(cosSum * cosSum + sinSum * sinSum);
         const double co = r > 0.0 ? cosSum / r : 1.0, si = r > 0.0 ? sinSum / r : 0.0;
         for (int k = 0; k < 3; ++k)
         {

@@ -9,6 +9,13 @@
 
 namespace imorph
 {
+namespace
+{
+// Below this many triangles a second thread for the divergence costs more
+// than it saves.
+constexpr int ParallelTriangles = 20000;
+}
+
 
 std::vector<bool> ChooseAnchors(const MeshTopology& topo, const DualTree& tree)
 {
@@ -153,28 +160,34 @@ void LeastSquaresStitching::StitchEdges(const MeshTopology& topo, const Points& 
   }
   // Right-hand side: the (weighted) divergence of the wanted edge vectors.
   // Accumulated as 3 x n (each point's xyz contiguous, so the scattered
-  // additions touch one cache line), the layout the solver works in.
+  // additions touch one cache line), the layout the solver works in. The
+  // two halves of the triangles scatter into two buffers, added after: the
+  // same sums whether the halves run on one thread or two.
   Points& divergence = this->Divergence;
-  divergence.setZero(3, nf);
   const int m = static_cast<int>(topo.Cells.size());
-  for (int g = 0; g < m; ++g)
-  {
-    const Triangle& c = topo.Cells[g];
-    for (int k = 0; k < 3; ++k)
+  RunTwo(m >= ParallelTriangles && DefaultThreads() > 1, [&](int half) {
+    Points& into = half == 0 ? divergence : this->SecondHalfDivergence;
+    into.setZero(3, nf);
+    for (int g = half == 0 ? 0 : m / 2; g < (half == 0 ? m / 2 : m); ++g)
     {
-      const int kn = (k + 1) % 3;
-      const double w = this->Weights.empty() ? 1.0 : this->Weights[3 * g + k];
-      const Vec3 e = w * edges.col(3 * g + k);
-      if (this->FreeIndex[c[kn]] >= 0)
+      const Triangle& c = topo.Cells[g];
+      for (int k = 0; k < 3; ++k)
       {
-        divergence.col(this->FreeIndex[c[kn]]) += e;
-      }
-      if (this->FreeIndex[c[k]] >= 0)
-      {
-        divergence.col(this->FreeIndex[c[k]]) -= e;
+        const int kn = (k + 1) % 3;
+        const double w = this->Weights.empty() ? 1.0 : this->Weights[3 * g + k];
+        const Vec3 e = w * edges.col(3 * g + k);
+        if (this->FreeIndex[c[kn]] >= 0)
+        {
+          into.col(this->FreeIndex[c[kn]]) += e;
+        }
+        if (this->FreeIndex[c[k]] >= 0)
+        {
+          into.col(this->FreeIndex[c[k]]) -= e;
+        }
       }
     }
-  }
+  });
+  divergence += this->SecondHalfDivergence;
   Eigen::MatrixX3d xa(this->AnchoredPoints.size(), 3);
   for (size_t a = 0; a < this->AnchoredPoints.size(); ++a)
   {

@@ -65,6 +65,7 @@ private:
   /// Reused per frame, so a frame allocates little of the mesh's size.
   mutable Points EdgeBuffer;
   mutable Points Divergence;
+  mutable Points SecondHalfDivergence;
 };
 
 /// The points, per connected piece of the vertex graph, to anchor: the root

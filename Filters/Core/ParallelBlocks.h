@@ -42,6 +42,25 @@ void ForEachBlock(int count, int threads, const F& f)
     th.join();
   }
 }
+
+/// Calls f(0) and f(1), on two threads when `threads` is true. For work split
+/// once by structure into two halves that never write the same memory, so
+/// that the result is the same on one thread as on two.
+template <typename F>
+void RunTwo(bool threads, const F& f)
+{
+  if (threads)
+  {
+    std::thread other([&f] { f(1); });
+    f(0);
+    other.join();
+  }
+  else
+  {
+    f(0);
+    f(1);
+  }
+}
 }
 
 #endif

@@ -55,7 +55,7 @@ ShapeSpacePoint Encode(
     const Vec3 d = x.col(r[1]) - x.col(r[0]);
     // A zero-length root edge has no direction: any unit vector in the
     // triangle's plane keeps the encoding valid.
-    s.RootDirections.col(k) = UnitOr(d, AnyPerpendicular(s.Normals.col(tree.RootTriangle(k))));
+    s.RootDirections.col(k) = UnitOrPerpendicular(d, s.Normals.col(tree.RootTriangle(k)));
   }
   return s;
 }

@@ -34,7 +34,7 @@ Vec3 Slerp(const Vec3& a, const Vec3& b, double t, const Vec3& axisHint)
   else
   {
     // Antipodal: every great circle joins a and b; take the one about the hint.
-    q = UnitOr(axisHint.cross(a), AnyPerpendicular(a));
+    q = UnitOrPerpendicular(axisHint.cross(a), a);
   }
   // cos/sin form of SLERP: equal to sin((1-t)w)/sin w a + sin(tw)/sin w b,
   // but without dividing by sin w, which vanishes near pi.

@@ -24,6 +24,15 @@ inline Vec3 UnitOr(const Vec3& v, const Vec3& fallback)
 
 /// A unit vector perpendicular to a (a need not be unit).
 Vec3 AnyPerpendicular(const Vec3& a);
+
+/// v normalised, or AnyPerpendicular(a) when v vanishes. Unlike
+/// UnitOr(v, AnyPerpendicular(a)) it computes the perpendicular only when
+/// needed: per triangle and per frame that call was 5% of a refined frame.
+inline Vec3 UnitOrPerpendicular(const Vec3& v, const Vec3& a)
+{
+  const double n = v.norm();
+  return n > 1e-300 ? Vec3(v / n) : AnyPerpendicular(a);
+}
 }
 
 #endif

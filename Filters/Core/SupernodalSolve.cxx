@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "SupernodalSolve.h"
 
+#include "ParallelBlocks.h"
+
 #include <algorithm>
 #include <numeric>
 #include <stdexcept>
 #include <string>
-#include <thread>
 
 namespace imorph
 {
@@ -260,20 +261,7 @@ void SupernodalCholesky::Solve(Points& b, bool parallel) const
   // The two parts touch disjoint columns (their top updates go to their own
   // copies), so they may run at once; the arithmetic is the same either way.
   const bool threads = parallel && n >= ParallelColumns && this->HasTwoParts();
-  const auto bothParts = [threads](const auto& pass) {
-    if (threads)
-    {
-      std::thread other([&] { pass(1); });
-      pass(0);
-      other.join();
-    }
-    else
-    {
-      pass(0);
-      pass(1);
-    }
-  };
-  bothParts([&](int part) { this->Forward(part, w); });
+  RunTwo(threads, [&](int part) { this->Forward(part, w); });
   for (int k = 0; k < nTop; ++k)
   {
     w.col(this->TopColumns[k]) += w.col(n + k);
@@ -281,7 +269,7 @@ void SupernodalCholesky::Solve(Points& b, bool parallel) const
   }
   this->Forward(2, w);
   this->Backward(2, w);
-  bothParts([&](int part) { this->Backward(part, w); });
+  RunTwo(threads, [&](int part) { this->Backward(part, w); });
   for (int k = 0; k < n; ++k)
   {
     b.col(perm[k]) = w.col(k);

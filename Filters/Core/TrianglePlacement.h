@@ -27,7 +27,7 @@ inline Vec3 PlaceThirdPoint(
   // The actual distance, not the interpolated length: after averaging the two
   // differ, and using d keeps the third point consistent with a and b.
   const Vec3 u = d > 0.0 ? Vec3(ab / d) : AnyPerpendicular(n);
-  const Vec3 m = UnitOr(n.cross(u), AnyPerpendicular(u));
+  const Vec3 m = UnitOrPerpendicular(n.cross(u), u);
   const double s = d > 0.0 ? (lac * lac - lbc * lbc + d * d) / (2.0 * d) : 0.0;
   const double h2 = lac * lac - s * s;
   clamped = h2 < 0.0;
