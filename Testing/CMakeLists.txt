@@ -10,7 +10,8 @@ set(core_tests
   TestRefinement
   TestRigidMotion
   TestSkeletonSynthetic
-  TestSlerp)
+  TestSlerp
+  TestTreePlacement)
 if (TARGET IsometricMorphCore AND ISOMETRICMORPH_HAVE_CHOLMOD_BUILD)
   list(APPEND core_tests TestSupernodalSolve) # the CHOLMOD build's own back-substitution
 endif ()

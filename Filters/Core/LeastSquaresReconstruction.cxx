@@ -136,22 +136,23 @@ LeastSquaresStitching::LeastSquaresStitching(const MeshTopology& topo,
 
 void LeastSquaresStitching::Stitch(const MeshTopology& topo, const TriangleSoup& soup, Points& x) const
 {
-  const int m = static_cast<int>(topo.Cells.size());
-  this->EdgeBuffer.resize(3, 3 * m);
-  ForEachBlock(m, 0, [&](int begin, int end) {
-    for (int g = begin; g < end; ++g)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        this->EdgeBuffer.col(3 * g + k) =
-          soup.Copies.col(3 * g + (k + 1) % 3) - soup.Copies.col(3 * g + k);
-      }
-    }
-  });
-  this->StitchEdges(topo, this->EdgeBuffer, x);
+  // The copies' edge vectors are read where the divergence needs them, not
+  // stored first: at 1.35M triangles that buffer was 97 MB written and read
+  // again every frame.
+  this->StitchWith(topo,
+    [&soup](int g, int k) {
+      return Vec3(soup.Copies.col(3 * g + (k + 1) % 3) - soup.Copies.col(3 * g + k));
+    },
+    x);
 }
 
 void LeastSquaresStitching::StitchEdges(const MeshTopology& topo, const Points& edges, Points& x) const
+{
+  this->StitchWith(topo, [&edges](int g, int k) { return Vec3(edges.col(3 * g + k)); }, x);
+}
+
+template <typename EdgeOf>
+void LeastSquaresStitching::StitchWith(const MeshTopology& topo, const EdgeOf& edgeOf, Points& x) const
 {
   const auto nf = static_cast<Eigen::Index>(this->FreePoints.size());
   if (nf == 0)
@@ -168,14 +169,15 @@ void LeastSquaresStitching::StitchEdges(const MeshTopology& topo, const Points& 
   RunTwo(m >= ParallelTriangles && DefaultThreads() > 1, [&](int half) {
     Points& into = half == 0 ? divergence : this->SecondHalfDivergence;
     into.setZero(3, nf);
-    for (int g = half == 0 ? 0 : m / 2; g < (half == 0 ? m / 2 : m); ++g)
+    const auto [begin, end] = HalfOf(m, half);
+    for (int g = begin; g < end; ++g)
     {
       const Triangle& c = topo.Cells[g];
       for (int k = 0; k < 3; ++k)
       {
         const int kn = (k + 1) % 3;
         const double w = this->Weights.empty() ? 1.0 : this->Weights[3 * g + k];
-        const Vec3 e = w * edges.col(3 * g + k);
+        const Vec3 e = w * edgeOf(g, k);
         if (this->FreeIndex[c[kn]] >= 0)
         {
           into.col(this->FreeIndex[c[kn]]) += e;
@@ -214,17 +216,22 @@ void LeastSquaresStitching::StitchEdges(const MeshTopology& topo, const Points& 
 Eigen::VectorXd LeastSquaresStitching::CopySpread(
   const MeshTopology& topo, const TriangleSoup& soup, const Points& x)
 {
-  Eigen::VectorXd sum = Eigen::VectorXd::Zero(topo.NumberOfPoints);
-  Eigen::VectorXd count = Eigen::VectorXd::Zero(topo.NumberOfPoints);
-  for (size_t g = 0; g < topo.Cells.size(); ++g)
-  {
-    for (int k = 0; k < 3; ++k)
+  // Two halves of the triangles accumulate apart, as for the divergence.
+  const int m = static_cast<int>(topo.Cells.size());
+  Eigen::MatrixX2d sum = Eigen::MatrixX2d::Zero(topo.NumberOfPoints, 2);
+  Eigen::MatrixX2d count = Eigen::MatrixX2d::Zero(topo.NumberOfPoints, 2);
+  RunTwo(m >= ParallelTriangles && DefaultThreads() > 1, [&](int half) {
+    const auto [begin, end] = HalfOf(m, half);
+    for (int g = begin; g < end; ++g)
     {
-      const int v = topo.Cells[g][k];
-      sum[v] += (soup.Copies.col(3 * g + k) - x.col(v)).squaredNorm();
-      count[v] += 1.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        const int v = topo.Cells[g][k];
+        sum(v, half) += (soup.Copies.col(3 * g + k) - x.col(v)).squaredNorm();
+        count(v, half) += 1.0;
+      }
     }
-  }
-  return (sum.array() / count.array().max(1.0)).sqrt().matrix();
+  });
+  return (sum.rowwise().sum().array() / count.rowwise().sum().array().max(1.0)).sqrt().matrix();
 }
 }

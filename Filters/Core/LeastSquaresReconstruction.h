@@ -53,6 +53,10 @@ public:
   static Eigen::VectorXd CopySpread(const MeshTopology& topo, const TriangleSoup& soup, const Points& x);
 
 private:
+  /// The solve for the edge vectors edgeOf(g, k) (edge k of triangle g).
+  template <typename EdgeOf>
+  void StitchWith(const MeshTopology& topo, const EdgeOf& edgeOf, Points& x) const;
+
   std::vector<int> FreeIndex; // -1 for anchored points
   std::vector<int> FreePoints;
   Eigen::SparseMatrix<double> FreeAnchored; // L restricted to free rows, anchored columns
@@ -63,7 +67,6 @@ private:
   std::unique_ptr<SupernodalCholesky> Supernodal;
 #endif
   /// Reused per frame, so a frame allocates little of the mesh's size.
-  mutable Points EdgeBuffer;
   mutable Points Divergence;
   mutable Points SecondHalfDivergence;
 };

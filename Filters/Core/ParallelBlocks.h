@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace imorph
@@ -41,6 +42,13 @@ void ForEachBlock(int count, int threads, const F& f)
   {
     th.join();
   }
+}
+
+/// Half `half` (0 or 1) of [0, count): the fixed split that RunTwo's callers
+/// reduce over, so that their sums never depend on the thread count.
+inline std::pair<int, int> HalfOf(int count, int half)
+{
+  return half == 0 ? std::make_pair(0, count / 2) : std::make_pair(count / 2, count);
 }
 
 /// Calls f(0) and f(1), on two threads when `threads` is true. For work split

@@ -67,17 +67,21 @@ ShapeSpaceSegment::ShapeSpaceSegment(
   const Points n1 = TriangleNormals(topo, x1);
   this->S0 = Encode(topo, tree, x0, n1);
   this->S1 = Encode(topo, tree, x1, n0);
+  // A normal turning by pi turns about an edge of its triangle; the root
+  // edge direction, about the root triangle's normal.
   const int m = static_cast<int>(topo.Cells.size());
-  this->NormalAxes.resize(3, m);
+  this->NormalArcs.resize(m);
   for (int g = 0; g < m; ++g)
   {
     const Triangle& c = topo.Cells[g];
-    this->NormalAxes.col(g) = x0.col(c[1]) - x0.col(c[0]);
+    this->NormalArcs[g] =
+      ArcOf(this->S0.Normals.col(g), this->S1.Normals.col(g), x0.col(c[1]) - x0.col(c[0]));
   }
-  this->RootAxes.resize(3, tree.NumberOfComponents());
+  this->RootArcs.resize(tree.NumberOfComponents());
   for (int k = 0; k < tree.NumberOfComponents(); ++k)
   {
-    this->RootAxes.col(k) = this->S0.Normals.col(tree.RootTriangle(k));
+    this->RootArcs[k] = ArcOf(this->S0.RootDirections.col(k), this->S1.RootDirections.col(k),
+      this->S0.Normals.col(tree.RootTriangle(k)));
   }
 }
 
@@ -95,15 +99,15 @@ void ShapeSpaceSegment::Interpolate(double t, ShapeSpacePoint& s) const
   s.RootDirections.resize(3, this->S0.RootDirections.cols());
   for (Eigen::Index k = 0; k < s.RootDirections.cols(); ++k)
   {
-    s.RootDirections.col(k) = Slerp(
-      this->S0.RootDirections.col(k), this->S1.RootDirections.col(k), t, this->RootAxes.col(k));
+    s.RootDirections.col(k) = SlerpAlong(
+      this->S0.RootDirections.col(k), this->S1.RootDirections.col(k), this->RootArcs[k], t);
   }
   s.Normals.resize(3, this->S0.Normals.cols());
   ForEachBlock(static_cast<int>(s.Normals.cols()), 0, [&](int begin, int end) {
     for (int g = begin; g < end; ++g)
     {
       s.Normals.col(g) =
-        Slerp(this->S0.Normals.col(g), this->S1.Normals.col(g), t, this->NormalAxes.col(g));
+        SlerpAlong(this->S0.Normals.col(g), this->S1.Normals.col(g), this->NormalArcs[g], t);
     }
   });
 }

@@ -7,6 +7,7 @@
 #define imorph_ShapeSpaceEncoding_h
 
 #include "DualTree.h"
+#include "Slerp.h"
 #include "MeshTopology.h"
 
 namespace imorph
@@ -53,10 +54,9 @@ public:
 private:
   ShapeSpacePoint S0;
   ShapeSpacePoint S1;
-  // Axes used when a direction turns by exactly pi: an edge of the triangle
-  // for a normal, the root triangle's normal for the root edge direction.
-  Points NormalAxes;
-  Points RootAxes;
+  // The arcs from S0's directions to S1's, computed once (see SlerpArc).
+  std::vector<SlerpArc> NormalArcs;
+  std::vector<SlerpArc> RootArcs;
 };
 }
 

@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "TreePlacement.h"
 
+#include "ParallelBlocks.h"
 #include "TrianglePlacement.h"
+
+#include <algorithm>
 
 namespace imorph
 {
@@ -28,12 +31,80 @@ std::vector<int> ThirdPointIndices(const MeshTopology& topo, const DualTree& tre
   return third;
 }
 
+namespace
+{
+// Below this many triangles a second thread costs more than it saves.
+constexpr size_t ParallelTriangles = 20000;
+
+// The walk order: the path from a root to the triangle whose subtree is
+// closest to half of all triangles, then that subtree, then the rest, each
+// in depth-first order (so parents still come before their children).
+std::vector<int> SplitWalk(const DualTree& tree, size_t& subtreeBegin, size_t& subtreeEnd)
+{
+  const std::vector<int>& order = tree.DepthFirstOrder();
+  const std::vector<int>& parents = tree.Parents();
+  const size_t m = order.size();
+  std::vector<size_t> size(parents.size(), 1);
+  for (auto it = order.rbegin(); it != order.rend(); ++it)
+  {
+    if (parents[*it] >= 0)
+    {
+      size[parents[*it]] += size[*it];
+    }
+  }
+  int split = -1;
+  size_t best = m;
+  for (int g : order)
+  {
+    const size_t off = size[g] > m / 2 ? size[g] - m / 2 : m / 2 - size[g];
+    if (off < best)
+    {
+      best = off;
+      split = g;
+    }
+  }
+  std::vector<char> placed(parents.size(), 0);
+  std::vector<int> walk;
+  walk.reserve(m);
+  std::vector<int> path;
+  for (int g = split >= 0 ? parents[split] : -1; g >= 0; g = parents[g])
+  {
+    path.push_back(g);
+  }
+  for (auto it = path.rbegin(); it != path.rend(); ++it)
+  {
+    walk.push_back(*it);
+    placed[*it] = 1;
+  }
+  subtreeBegin = walk.size();
+  // The subtree is contiguous in depth-first order, starting at the split.
+  if (split >= 0)
+  {
+    const auto first = std::find(order.begin(), order.end(), split);
+    for (auto it = first; it != first + static_cast<std::ptrdiff_t>(size[split]); ++it)
+    {
+      walk.push_back(*it);
+      placed[*it] = 1;
+    }
+  }
+  subtreeEnd = walk.size();
+  for (int g : order)
+  {
+    if (!placed[g])
+    {
+      walk.push_back(g);
+    }
+  }
+  return walk;
+}
+}
+
 TreePlacementPlan::TreePlacementPlan(const MeshTopology& topo, const DualTree& tree)
 {
   const std::vector<int> third = ThirdPointIndices(topo, tree);
   const std::vector<int>& parents = tree.Parents();
   this->Steps.reserve(topo.Cells.size());
-  for (int g : tree.DepthFirstOrder())
+  for (int g : SplitWalk(tree, this->SubtreeBegin, this->SubtreeEnd))
   {
     const Triangle& c = topo.Cells[g];
     const auto& te = topo.TriangleEdges[g];
@@ -62,18 +133,17 @@ TreePlacementPlan::TreePlacementPlan(const MeshTopology& topo, const DualTree& t
   }
 }
 
-void TreePlacementPlan::Place(const ShapeSpacePoint& s, TriangleSoup& soup) const
+int TreePlacementPlan::Walk(const ShapeSpacePoint& s, Points& x, size_t begin, size_t end) const
 {
-  soup.Copies.resize(3, 3 * static_cast<Eigen::Index>(this->Steps.size()));
-  soup.ClampedTriangles = 0;
-  Points& x = soup.Copies;
-  for (const Step& step : this->Steps)
+  int clampedTriangles = 0;
+  for (size_t k = begin; k < end; ++k)
   {
+    const Step& step = this->Steps[k];
     if (step.RootEdge >= 0)
     {
-      const int k = -1 - step.ParentA;
-      x.col(step.A) = s.RootPositions.col(k);
-      x.col(step.B) = s.RootPositions.col(k) + s.Lengths[step.RootEdge] * s.RootDirections.col(k);
+      const int r = -1 - step.ParentA;
+      x.col(step.A) = s.RootPositions.col(r);
+      x.col(step.B) = s.RootPositions.col(r) + s.Lengths[step.RootEdge] * s.RootDirections.col(r);
     }
     else
     {
@@ -83,7 +153,23 @@ void TreePlacementPlan::Place(const ShapeSpacePoint& s, TriangleSoup& soup) cons
     bool clamped = false;
     x.col(step.C) = PlaceThirdPoint(x.col(step.A), x.col(step.B), s.Lengths[step.EdgeCA],
       s.Lengths[step.EdgeBC], s.Normals.col(step.Triangle), clamped);
-    soup.ClampedTriangles += clamped ? 1 : 0;
+    clampedTriangles += clamped ? 1 : 0;
   }
+  return clampedTriangles;
+}
+
+void TreePlacementPlan::Place(const ShapeSpacePoint& s, TriangleSoup& soup, bool parallel) const
+{
+  soup.Copies.resize(3, 3 * static_cast<Eigen::Index>(this->Steps.size()));
+  Points& x = soup.Copies;
+  int clamped[3] = { this->Walk(s, x, 0, this->SubtreeBegin), 0, 0 };
+  // The subtree and the rest write disjoint columns and read only their own
+  // and the path's.
+  RunTwo(parallel && this->Steps.size() >= ParallelTriangles && DefaultThreads() > 1,
+    [&](int part) {
+      clamped[1 + part] = part == 0 ? this->Walk(s, x, this->SubtreeEnd, this->Steps.size())
+                                    : this->Walk(s, x, this->SubtreeBegin, this->SubtreeEnd);
+    });
+  soup.ClampedTriangles = clamped[0] + clamped[1] + clamped[2];
 }
 }

@@ -31,13 +31,20 @@ std::vector<int> ThirdPointIndices(const MeshTopology& topo, const DualTree& tre
 /// through these records instead of chasing the topology's per-triangle
 /// arrays in tree order, which on large meshes missed the cache on every
 /// triangle.
+///
+/// The walk is split once for two threads: the path from a root down to the
+/// triangle whose subtree is closest to half of all triangles, then that
+/// subtree and the rest, which depend only on the path and on themselves.
+/// Every triangle is placed from the same parent copy either way, so the
+/// soup is the same on one thread as on two.
 class TreePlacementPlan
 {
 public:
   TreePlacementPlan() = default;
   TreePlacementPlan(const MeshTopology& topo, const DualTree& tree);
 
-  void Place(const ShapeSpacePoint& s, TriangleSoup& soup) const;
+  /// `parallel` false walks the two parts one after the other.
+  void Place(const ShapeSpacePoint& s, TriangleSoup& soup, bool parallel = true) const;
 
 private:
   struct Step
@@ -48,7 +55,10 @@ private:
     int EdgeCA, EdgeBC;   // lengths from the third point to A and to B
     int RootEdge;         // a root's first edge (A to B), else -1
   };
+  int Walk(const ShapeSpacePoint& s, Points& x, size_t begin, size_t end) const;
   std::vector<Step> Steps;
+  // Steps[0, SubtreeBegin) is the path, [SubtreeBegin, SubtreeEnd) the subtree.
+  size_t SubtreeBegin = 0, SubtreeEnd = 0;
 };
 }
 

@@ -24,7 +24,7 @@ set_tests_properties(Sanitize.FuzzCore PROPERTIES PASS_REGULAR_EXPRESSION "0 wro
 
 foreach (test IN ITEMS TestDeformationGradient TestEndpoints TestPaperCandidatesFaithful
     TestPolygonExactness TestRefinement
-    TestRigidMotion TestSkeletonSynthetic TestSlerp)
+    TestRigidMotion TestSkeletonSynthetic TestSlerp TestTreePlacement)
   add_executable(${test} "${root}/Testing/Core/${test}.cxx")
   target_link_libraries(${test} PRIVATE IsometricMorphCore)
   target_include_directories(${test} PRIVATE "${root}/Testing/Core")

@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The tree placement's walk, split once for two threads (the path to the
+// subtree nearest half the triangles, then that subtree and the rest): at
+// the source's own shape-space point every triangle's copy lands on the
+// source (so every parent was placed before its children, on whichever
+// part), and the two-thread soup is bit-identical to the one-thread one.
+#include "TestHelpers.h"
+#include "TreePlacement.h"
+
+using namespace imorph;
+
+namespace
+{
+void CheckPair(const std::string& sourceFile, const std::string& targetFile)
+{
+  const PlyMesh source = ReadPly(test::DataFile(sourceFile));
+  const PlyMesh target = ReadPly(test::DataFile(targetFile));
+  const MeshTopology topo = MeshTopology::Build(static_cast<int>(source.X.cols()), source.Cells);
+  const Points x1 = AlignRigidly(target.X, source.X).Apply(target.X);
+  const DualTree tree = DualTree::Build(topo, source.X, x1);
+  const ShapeSpaceSegment segment(topo, tree, source.X, x1);
+  const TreePlacementPlan plan(topo, tree);
+
+  // At t = 0 the copies are the source's points, up to round-off along the
+  // tree paths.
+  TriangleSoup soup;
+  plan.Place(segment.Interpolate(0.0), soup);
+  double worst = 0.0;
+  for (size_t g = 0; g < topo.Cells.size(); ++g)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      worst = std::max(worst, (soup.Copies.col(3 * g + k) - source.X.col(topo.Cells[g][k])).norm());
+    }
+  }
+  test::CheckAtMost(worst / BoundingBoxDiagonal(source.X), 1e-8,
+    sourceFile + ": largest distance of a copy to its source point at t = 0, relative to the diagonal");
+  test::Check(soup.ClampedTriangles == 0, sourceFile + ": no clamped triangle at t = 0");
+
+  for (double t : { 0.3, 0.5 })
+  {
+    const ShapeSpacePoint s = segment.Interpolate(t);
+    TriangleSoup parallel, serial;
+    plan.Place(s, parallel);
+    plan.Place(s, serial, false);
+    test::Check(parallel.Copies == serial.Copies && parallel.ClampedTriangles == serial.ClampedTriangles,
+      sourceFile + ": two-thread and one-thread placements differ at t = " + test::Num(t));
+  }
+}
+}
+
+int main()
+{
+  CheckPair("horse-gallop-0001.ply", "horse-gallop-0020.ply");             // 16,843 triangles: one thread
+  CheckPair("elephant-pose-reference.ply", "elephant-pose-2.ply"); // 84,638 triangles: two threads
+  return test::Finish("TestTreePlacement");
+}
