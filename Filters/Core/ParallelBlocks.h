@@ -3,7 +3,9 @@
 // item to the next: split them into contiguous blocks, one per core, with
 // plain std::thread (the core stays free of VTK, so vtkSMPTools is not an
 // option here). Each item is computed exactly as in a serial loop, so the
-// result never depends on the split.
+// result never depends on the split. Sums over items (a scatter into points)
+// instead split once into two fixed halves that accumulate apart (HalfOf,
+// RunTwo), so their round-off never depends on the thread count either.
 #ifndef imorph_ParallelBlocks_h
 #define imorph_ParallelBlocks_h
 

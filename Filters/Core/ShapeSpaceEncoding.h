@@ -7,8 +7,8 @@
 #define imorph_ShapeSpaceEncoding_h
 
 #include "DualTree.h"
-#include "Slerp.h"
 #include "MeshTopology.h"
+#include "Slerp.h"
 
 namespace imorph
 {
