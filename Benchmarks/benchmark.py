@@ -298,9 +298,10 @@ def write_report(rows, report_dir, command, rounds=None):
                 and r["solver"] != "ldlt"), None)
     ls2 = next((r for r in rows if r["mesh"] == big2 and r["method"] == "LeastSquares"
                 and r["solver"] != "ldlt"), None)
+    # The growth per adjacent round: the section below lists it, the targets check its median.
+    ratios = [b["frame_s"] / a["frame_s"] for a, b in rounds or []]
     if rounds:
         small, large = rounds[0][0], rounds[0][1]
-        ratios = [b["frame_s"] / a["frame_s"] for a, b in rounds]
         lines += ["", "## Growth of the ShapeSpace frame with size", "",
                   "How the LeastSquares frame grows from %s (%d triangles) to %s (%d triangles), %.2f times" % (
                       small["mesh"], small["triangles"], large["mesh"], large["triangles"],
@@ -336,7 +337,7 @@ def write_report(rows, report_dir, command, rounds=None):
     if rounds:
         check("ShapeSpace frame time %s / %s (median of %d adjacent rounds)" % (
             rounds[0][1]["mesh"], rounds[0][0]["mesh"], len(rounds)),
-            median([b["frame_s"] / a["frame_s"] for a, b in rounds]), 4.5)
+            median(ratios), 4.5)
     if ls1:
         check("ShapeSpace frame / normals pass at 338k", ls1["frame_s"] / ls1["normals_s"], 1.0)
         check("ShapeSpace setup / normals pass at 338k", ls1["setup_s"] / ls1["normals_s"], 10.0)
