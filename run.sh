@@ -22,7 +22,8 @@ PACKAGES=(
   paraview paraview-dev python3-paraview
   libeigen3-dev libboost-graph-dev libsuitesparse-dev
   qtbase5-dev qttools5-dev libqt5svg5-dev qtxmlpatterns5-dev-tools libqt5x11extras5-dev libqt5opengl5-dev
-  libutfcpp-dev libhdf5-dev libogg-dev libtheora-dev libswscale-dev libgl2ps-dev libnetcdf-dev
+  libutfcpp-dev libhdf5-dev libogg-dev libtheora-dev libswscale-dev libavformat-dev libavcodec-dev
+  libfreetype-dev libgl2ps-dev libnetcdf-dev
   libgdal-dev libopenmpi-dev libglew-dev libdouble-conversion-dev
   xvfb xauth python3-matplotlib
 )

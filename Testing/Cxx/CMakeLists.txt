@@ -30,6 +30,7 @@ add_test(NAME Install.OutsideProject
     -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/Install
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/Install
     -DVTK_DIR=${VTK_DIR}
+    "-DGENERATOR=${CMAKE_GENERATOR}"
     -DDATA_DIR=${ISOMETRICMORPH_DATA_DIR}
     -P "${CMAKE_CURRENT_SOURCE_DIR}/Install/RunInstallTest.cmake")
 set_tests_properties(Install.OutsideProject PROPERTIES PASS_REGULAR_EXPRESSION "outside project morphed 8431 points")

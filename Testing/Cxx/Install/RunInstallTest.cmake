@@ -19,7 +19,8 @@ foreach (installed
     message(FATAL_ERROR "not installed: ${installed}")
   endif ()
 endforeach ()
-run("${CMAKE_COMMAND}" -S "${SOURCE_DIR}" -B "${WORK_DIR}/build"
+# The main build's generator: a machine may have Ninja and no make.
+run("${CMAKE_COMMAND}" -S "${SOURCE_DIR}" -B "${WORK_DIR}/build" -G "${GENERATOR}"
   "-DIsometricMorph_DIR=${prefix}/lib/cmake/IsometricMorph" "-DVTK_DIR=${VTK_DIR}")
 run("${CMAKE_COMMAND}" --build "${WORK_DIR}/build")
 run("${WORK_DIR}/build/MorphUser" "${DATA_DIR}/horse-gallop-0001.ply" "${DATA_DIR}/horse-gallop-0020.ply")
