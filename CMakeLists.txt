@@ -12,6 +12,7 @@ option(BUILD_SHARED_LIBS "Build shared libraries (required for a loadable plugin
 option(BUILD_TESTING "Build the tests" ON)
 if (BUILD_TESTING)
   enable_testing()
+  include("${CMAKE_CURRENT_SOURCE_DIR}/CMake/IsometricMorphTesting.cmake")
 endif ()
 
 include(GNUInstallDirs)

@@ -5,6 +5,7 @@
 #   ./run.sh bench   install what is missing, build, benchmark on ../shared/data into out/bench/
 #   ./run.sh baselines  regenerate the baseline images (look at each one before committing)
 #   ./run.sh sanitize   the core's tests and fuzzer under AddressSanitizer and UndefinedBehaviorSanitizer
+#   ./run.sh fuzz N [seed]  N random cases through the sanitized core and N through the VTK filter
 #   ./run.sh build   install what is missing and build only
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -84,7 +85,7 @@ demo() {
 run_tests() {
   build
   cd "$BUILD"
-  xvfb ctest --output-on-failure -j 2
+  xvfb ctest --output-on-failure --no-tests=error -j 2
 }
 
 # Regenerate every baseline image from the current build. Only after looking
@@ -106,16 +107,32 @@ baselines() {
 
 # The VTK-free core, its tests and the seeded fuzzer built with
 # AddressSanitizer and UndefinedBehaviorSanitizer (a separate build tree).
-sanitize() {
+SANITIZE=$ROOT/build-sanitize
+sanitize_build() {
   setup
-  local dir=$ROOT/build-sanitize
-  if [ ! -f "$dir/build.ninja" ]; then
-    cmake -S "$ROOT/Testing/Fuzz" -B "$dir" -G Ninja >"$ROOT/.sanitize.log" 2>&1 ||
+  if [ ! -f "$SANITIZE/build.ninja" ]; then
+    cmake -S "$ROOT/Testing/Fuzz" -B "$SANITIZE" -G Ninja >"$ROOT/.sanitize.log" 2>&1 ||
       { cat "$ROOT/.sanitize.log"; exit 1; }
   fi
   echo "== building the sanitizer build"
-  cmake --build "$dir" -j "$JOBS" >"$ROOT/.sanitize.log" 2>&1 || { tail -50 "$ROOT/.sanitize.log"; exit 1; }
-  (cd "$dir" && ctest --output-on-failure -j 2)
+  cmake --build "$SANITIZE" -j "$JOBS" >"$ROOT/.sanitize.log" 2>&1 || { tail -50 "$ROOT/.sanitize.log"; exit 1; }
+}
+
+sanitize() {
+  sanitize_build
+  (cd "$SANITIZE" && ctest --output-on-failure --no-tests=error -j 2)
+}
+
+# Long fuzzing runs: the seeded fuzzers with N cases each (both exit non-zero
+# on any failure and print what failed, by hazard).
+fuzz() {
+  local cases=${1:?usage: ./run.sh fuzz N [seed]} seed=${2:-1}
+  sanitize_build
+  build
+  echo "== $cases cases through the core, under the sanitizers"
+  "$SANITIZE/FuzzCore" "$cases" "$seed"
+  echo "== $cases cases through vtkIsometricMorph"
+  "$BUILD/bin/FuzzFilter" "$cases" "$seed"
 }
 
 bench() {
@@ -132,6 +149,7 @@ case "${1:-}" in
   bench) bench ;;
   baselines) baselines ;;
   sanitize) sanitize ;;
+  fuzz) shift; fuzz "$@" ;;
   build) build ;;
-  *) sed -n '2,8p' "$0"; exit 2 ;;
+  *) sed -n '2,9p' "$0"; exit 2 ;;
 esac

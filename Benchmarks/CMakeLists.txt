@@ -10,9 +10,15 @@ vtk_module_autoinit(TARGETS MorphBenchmark MODULES VTK::IOPLY)
 # silently break.
 if (BUILD_TESTING)
   find_program(SYSTEM_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
-  add_test(NAME Benchmark.Quick
+  isometricmorph_add_checked_test(NAME Benchmark.Quick
+    EXPECT "benchmark: 16 results parsed, 2 scaling rounds"
     COMMAND "${SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/benchmark.py" --quick
       --build "${PROJECT_BINARY_DIR}" --data "${PROJECT_SOURCE_DIR}/Data"
       --out "${CMAKE_CURRENT_BINARY_DIR}/quick")
-  set_tests_properties(Benchmark.Quick PROPERTIES PASS_REGULAR_EXPRESSION "benchmark: 16 results parsed, 2 scaling rounds")
+  # A missed target fails the benchmark and is named: the committed results
+  # with one frame made ten times slower.
+  isometricmorph_add_checked_test(NAME Benchmark.missed-target-is-reported
+    EXPECT "report exited with 1 and named the slowed target"
+    COMMAND "${SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/check_missed_target.py"
+      "${PROJECT_SOURCE_DIR}/Documentation/benchmark/results.csv" "${CMAKE_CURRENT_BINARY_DIR}/missed")
 endif ()

@@ -8,6 +8,9 @@ peak memory is its own), collects the CSV rows and writes the report
 
 --report-only CSV regenerates the report from an existing results file (and
 the scaling rounds from scaling.csv beside it, when present).
+
+The exit code is 1 when a target in the report is missed (each one printed;
+in quick mode they are printed only).
 """
 import argparse
 import csv
@@ -326,12 +329,14 @@ def write_report(rows, report_dir, command, rounds=None):
         if ls1 and ls2:
             lines[-1] += " The single pair of the table above gives a frame ratio of %s." % fmt(
                 ls2["frame_s"] / ls1["frame_s"], 3)
-    checks = []
+    checks, missed = [], []
 
     def check(label, value, bound):
         if value is not None:
             checks.append("| %s | %s | %s | %s |" % (label, fmt(value, 3), fmt(bound, 3),
                                                     "yes" if value <= bound else "**no**"))
+            if not value <= bound:
+                missed.append("%s: %s, bound %s" % (label, fmt(value, 3), fmt(bound, 3)))
 
     dg1 = find(rows, big1, "DeformationGradient")
     if rounds:
@@ -461,6 +466,14 @@ def write_report(rows, report_dir, command, rounds=None):
     with open(os.path.join(report_dir, "REPORT.md"), "w") as f:
         f.write("\n".join(lines))
     print("wrote", os.path.join(report_dir, "REPORT.md"))
+    return missed
+
+
+def report_targets(missed):
+    """Prints the targets the report marks as missed; the exit code for them."""
+    for target in missed:
+        print("target missed:", target)
+    return 1 if missed else 0
 
 
 def main():
@@ -477,9 +490,8 @@ def main():
     if a.report_only:
         rows = read_rows(a.report_only)
         scaling = os.path.join(os.path.dirname(os.path.abspath(a.report_only)), "scaling.csv")
-        write_report(rows, report, "./run.sh bench",
-                     read_scaling(scaling) if os.path.exists(scaling) else None)
-        return 0
+        return report_targets(write_report(rows, report, "./run.sh bench",
+                                           read_scaling(scaling) if os.path.exists(scaling) else None))
     os.makedirs(a.out, exist_ok=True)
     results = os.path.join(a.out, "results.csv")
     scaling = os.path.join(a.out, "scaling.csv")
@@ -519,13 +531,19 @@ def main():
         print("missing results:", sorted(missing))
         return 1
     rounds = read_scaling(scaling)
-    write_report(rows, report, "./run.sh bench", rounds)
+    missed = write_report(rows, report, "./run.sh bench", rounds)
     if not a.quick:
         import shutil
         shutil.copy(results, os.path.join(report, "results.csv"))
         shutil.copy(scaling, os.path.join(report, "scaling.csv"))
-    print("benchmark: %d results parsed, %d scaling rounds" % (len(rows), len(rounds)))
-    return 0
+    print("benchmark: %d results parsed, %d scaling rounds, %d targets missed" % (
+        len(rows), len(rounds), len(missed)))
+    if a.quick:
+        # Three frames of small meshes on a loaded machine: the targets are
+        # printed, but only the full run is held to them.
+        report_targets(missed)
+        return 0
+    return report_targets(missed)
 
 
 if __name__ == "__main__":

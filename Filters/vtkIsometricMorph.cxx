@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -50,6 +51,8 @@ struct PoseCells
   std::vector<imorph::Bone> Bones;
   /// Skeleton: for each line cell, its first bone and bone count (polylines hold several).
   std::vector<std::pair<int, int>> LineBones;
+  /// Skeleton: the cell id of the first line (vtkPolyData numbers vertex cells first).
+  vtkIdType FirstLineCell = 0;
 };
 
 // The cells of a pose, or false with an error text naming the first offending cell.
@@ -79,6 +82,7 @@ bool ExtractCells(vtkPolyData* pd, int port, PoseCells& cells, std::string& erro
     // A skeleton: every segment of every line or polyline is a bone. Vertex
     // cells, if any, only mark joints and pass through.
     cells.Skeleton = true;
+    cells.FirstLineCell = pd->GetNumberOfVerts();
     vtkCellArray* lines = pd->GetLines();
     for (lines->InitTraversal(); lines->GetNextCell(npts, ids); ++c)
     {
@@ -366,7 +370,7 @@ int vtkIsometricMorph::RequestData(vtkInformation* vtkNotUsed(request),
       {
         in.Skeleton.Setup(ToPoints(source->GetPoints()), ToPoints(target->GetPoints()), cells.Bones,
           options.Align,
-          static_cast<int>(this->RootPoint));
+          static_cast<int>(std::min<vtkIdType>(this->RootPoint, std::numeric_limits<int>::max())));
       }
       else
       {
@@ -394,8 +398,10 @@ int vtkIsometricMorph::RequestData(vtkInformation* vtkNotUsed(request),
         ? in.Skeleton.Evaluate(t)
         : imorph::Points((1.0 - t) * in.Skeleton.Source() + t * in.Skeleton.AlignedTarget());
       frame.PointSpread.setZero(frame.Positions.cols());
-      // Per line cell, the largest relative deviation of its bones' lengths.
-      frame.CellLengthDeviation.setZero(static_cast<Eigen::Index>(in.Cells.LineBones.size()));
+      // Per line cell, the largest relative deviation of its bones' lengths;
+      // 0 for the vertex cells, which come first.
+      const vtkIdType first = in.Cells.FirstLineCell;
+      frame.CellLengthDeviation.setZero(first + static_cast<Eigen::Index>(in.Cells.LineBones.size()));
       for (size_t c = 0; c < in.Cells.LineBones.size(); ++c)
       {
         for (int b = in.Cells.LineBones[c].first;
@@ -405,7 +411,7 @@ int vtkIsometricMorph::RequestData(vtkInformation* vtkNotUsed(request),
           const auto& bone = in.Cells.Bones[b];
           const double l = (frame.Positions.col(bone[1]) - frame.Positions.col(bone[0])).norm();
           const double dev = target > 0.0 ? std::abs(l - target) / target : std::abs(l - target);
-          frame.CellLengthDeviation[c] = std::max(frame.CellLengthDeviation[c], dev);
+          frame.CellLengthDeviation[first + c] = std::max(frame.CellLengthDeviation[first + c], dev);
         }
       }
       this->UpdateProgress(1.0);

@@ -56,7 +56,10 @@
  * Bad input gives an error naming the input and the offending point or cell,
  * and an empty output: a missing or empty input, different point counts,
  * different cells or cell order, polygons other than triangles, strips,
- * NaN or infinite coordinates, a requested time that is not finite.
+ * vertex cells without lines, lines with one point, a skeleton against a
+ * mesh, point indices out of range or repeated within a triangle, NaN or
+ * infinite coordinates, a RootPoint that is not a joint of a bone, a
+ * requested time that is not finite.
  *
  * Valid but hard meshes have defined results. Boundaries need nothing
  * special. Edges with three or more triangles give no dual arcs, so the
@@ -64,9 +67,11 @@
  * lowest-numbered triangle and placed on its own; a point shared by several
  * components gets rows (or candidates) from each. Separate connected pieces
  * are each anchored (or their centroid moved) onto their linear path, none
- * lost. Zero-area triangles take their normal from the other pose (or +z)
- * and never produce NaN; duplicate points and duplicate triangles are
- * morphed like any other. Normals turning by nearly 180 degrees interpolate
+ * lost. Triangles of (numerically) zero area in either pose have no normal
+ * and carry no shape: they are left out of the morph, their points move
+ * with their other triangles (or linearly if they have none), and their
+ * EdgeLengthDeviation is measured like any other's. Duplicate points and
+ * duplicate triangles are morphed like any other. Normals turning by nearly 180 degrees interpolate
  * about one of the triangle's edges. Two identical poses give a constant
  * morph. The inputs are never modified, and the same inputs always give
  * bit-identical output (no state carries over between frames).

@@ -12,8 +12,11 @@ set(core_tests
   TestSkeletonSynthetic
   TestSlerp
   TestTreePlacement)
-if (TARGET IsometricMorphCore AND ISOMETRICMORPH_HAVE_CHOLMOD_BUILD)
+if (ISOMETRICMORPH_HAVE_CHOLMOD_BUILD)
   list(APPEND core_tests TestSupernodalSolve) # the CHOLMOD build's own back-substitution
+else ()
+  isometricmorph_add_skipped_test(Core.TestSupernodalSolve
+    "CHOLMOD was not found (libsuitesparse-dev), so the build solves with Eigen's SimplicialLDLT and has no supernodal back-substitution to test")
 endif ()
 foreach (test IN LISTS core_tests)
   add_executable(${test} Core/${test}.cxx)
@@ -22,6 +25,14 @@ foreach (test IN LISTS core_tests)
   target_compile_definitions(${test} PRIVATE ISOMETRICMORPH_DATA_DIR="${ISOMETRICMORPH_DATA_DIR}")
   add_test(NAME Core.${test} COMMAND ${test})
 endforeach ()
+
+# The core fuzzer (also run under the sanitizers): every valid random case
+# morphed, every planted defect refused by name.
+add_executable(FuzzCore Fuzz/FuzzCore.cxx)
+target_link_libraries(FuzzCore PRIVATE IsometricMorphCore)
+target_include_directories(FuzzCore PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Core")
+isometricmorph_add_checked_test(NAME Core.FuzzCore EXPECT "defects refused naming the defect, 0 failures"
+  COMMAND "$<TARGET_FILE:FuzzCore>" 2000 7)
 
 add_subdirectory(Cxx)
 add_subdirectory(Python)

@@ -3,6 +3,7 @@
 
 #include "ParallelBlocks.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace imorph
@@ -19,6 +20,21 @@ void CheckFinite(const Points& x, const char* which)
         " has a non-finite coordinate");
     }
   }
+}
+
+// A triangle of (numerically) zero area in either pose has no normal and no
+// deformation gradient: placed along the dual tree it would misplace every
+// triangle placed from it. It carries no shape, so it is left out of the
+// morph and its points move with their other triangles. The bound is
+// relative (twice the area against the longest edge squared, the sine of an
+// angle): thinner slivers lose the endpoints' exactness to round-off, and
+// real scans' thinnest triangles are far thicker.
+bool IsDegenerate(const Triangle& t, const Points& x)
+{
+  constexpr double minimumSine = 1e-6;
+  const Vec3 a = x.col(t[0]), b = x.col(t[1]), c = x.col(t[2]);
+  const double longest2 = std::max({ (b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm() });
+  return !((b - a).cross(c - a).norm() > minimumSine * longest2);
 }
 
 void Report(const ProgressCallback& progress, double value)
@@ -44,7 +60,27 @@ void IsometricMorphCore::Setup(const Points& source, const Points& target, const
   CheckFinite(target, "target pose");
   this->Opts = options;
   this->Interpolated = ShapeSpacePoint();
-  this->Topo = MeshTopology::Build(static_cast<int>(source.cols()), cells);
+  MeshTopology::CheckCells(static_cast<int>(source.cols()), cells);
+  this->AllCells.clear();
+  this->KeptCells.clear();
+  Triangles kept;
+  for (size_t g = 0; g < cells.size(); ++g)
+  {
+    if (!IsDegenerate(cells[g], source) && !IsDegenerate(cells[g], target))
+    {
+      this->KeptCells.push_back(static_cast<int>(g));
+    }
+  }
+  if (this->KeptCells.size() < cells.size())
+  {
+    this->AllCells = cells;
+    kept.reserve(this->KeptCells.size());
+    for (int g : this->KeptCells)
+    {
+      kept.push_back(cells[g]);
+    }
+  }
+  this->Topo = MeshTopology::Build(static_cast<int>(source.cols()), this->AllCells.empty() ? cells : kept);
   Report(progress, 0.1);
 
   this->X0 = source;
@@ -169,7 +205,44 @@ MorphFrame IsometricMorphCore::Evaluate(double t, const ProgressCallback& progre
       frame.CellLengthDeviation[g] = worst;
     }
   });
+  if (!this->AllCells.empty())
+  {
+    this->AddDegenerateCells(t, frame);
+  }
   Report(progress, 1.0);
   return frame;
+}
+
+void IsometricMorphCore::AddDegenerateCells(double t, MorphFrame& frame) const
+{
+  // The deviation array has one value per input triangle: the morphed ones'
+  // values in their places, the left-out ones' own, against the blend of
+  // their edge lengths in the two poses.
+  Eigen::VectorXd all(static_cast<Eigen::Index>(this->AllCells.size()));
+  std::vector<bool> morphed(this->AllCells.size(), false);
+  for (size_t k = 0; k < this->KeptCells.size(); ++k)
+  {
+    all[this->KeptCells[k]] = frame.CellLengthDeviation[static_cast<Eigen::Index>(k)];
+    morphed[this->KeptCells[k]] = true;
+  }
+  for (size_t g = 0; g < this->AllCells.size(); ++g)
+  {
+    if (morphed[g])
+    {
+      continue;
+    }
+    const Triangle& c = this->AllCells[g];
+    double worst = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      const int i = c[k], j = c[(k + 1) % 3];
+      const double target =
+        (1.0 - t) * (this->X0.col(j) - this->X0.col(i)).norm() + t * (this->X1.col(j) - this->X1.col(i)).norm();
+      const double dev = std::abs((frame.Positions.col(j) - frame.Positions.col(i)).norm() - target);
+      worst = std::max(worst, target > 0.0 ? dev / target : dev);
+    }
+    all[static_cast<Eigen::Index>(g)] = worst;
+  }
+  frame.CellLengthDeviation.swap(all);
 }
 }

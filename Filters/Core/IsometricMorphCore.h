@@ -53,8 +53,8 @@ struct MorphFrame
   /// Per point: RMS distance of its candidates (Paper) or triangle copies
   /// (LeastSquares) to its final position; 0 for Linear.
   Eigen::VectorXd PointSpread;
-  /// Per triangle: the largest |l - lbar| / lbar over its three edges, lbar
-  /// the interpolated length.
+  /// Per input triangle: the largest |l - lbar| / lbar over its three edges,
+  /// lbar the interpolated length.
   Eigen::VectorXd CellLengthDeviation;
   int ClampedPlacements = 0;
   CandidateStatistics Candidates; ///< Paper only
@@ -73,6 +73,9 @@ public:
   MorphFrame Evaluate(double t, const ProgressCallback& progress = {});
 
   bool IsReady() const { return this->Ready; }
+  /// The triangles that are morphed: the input's, without those of zero area
+  /// in either pose (their points move with their other triangles, or with
+  /// the linear blend if they have none).
   const MeshTopology& Topology() const { return this->Topo; }
   const DualTree& Tree() const { return this->Tree_; }
   const Points& Source() const { return this->X0; }
@@ -82,9 +85,15 @@ public:
   const MorphOptions& Options() const { return this->Opts; }
 
 private:
+  void AddDegenerateCells(double t, MorphFrame& frame) const;
+
   bool Ready = false;
   MorphOptions Opts;
   MeshTopology Topo;
+  /// When some input triangles are degenerate: all of them, and the indices
+  /// of those in Topo (empty when every triangle is morphed).
+  Triangles AllCells;
+  std::vector<int> KeptCells;
   DualTree Tree_;
   Points X0, X1;
   RigidMotion Motion;

@@ -7,11 +7,8 @@
 
 namespace imorph
 {
-MeshTopology MeshTopology::Build(int numberOfPoints, const Triangles& cells)
+void MeshTopology::CheckCells(int numberOfPoints, const Triangles& cells)
 {
-  MeshTopology topo;
-  topo.NumberOfPoints = numberOfPoints;
-  topo.Cells = cells;
   const int m = static_cast<int>(cells.size());
   for (int g = 0; g < m; ++g)
   {
@@ -30,6 +27,15 @@ MeshTopology MeshTopology::Build(int numberOfPoints, const Triangles& cells)
         std::to_string(c[0]) + ", " + std::to_string(c[1]) + ", " + std::to_string(c[2]) + ")");
     }
   }
+}
+
+MeshTopology MeshTopology::Build(int numberOfPoints, const Triangles& cells)
+{
+  CheckCells(numberOfPoints, cells);
+  MeshTopology topo;
+  topo.NumberOfPoints = numberOfPoints;
+  topo.Cells = cells;
+  const int m = static_cast<int>(cells.size());
 
   // Sort the 3m half-edges by their undirected key: equal keys are one edge.
   std::vector<std::uint64_t> keys(3 * static_cast<size_t>(m));

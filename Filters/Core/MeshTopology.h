@@ -68,7 +68,10 @@ struct MeshTopology
   /// receives the number of pieces. A point in no triangle is a piece alone.
   std::vector<int> ConnectedPieces(int& count) const;
 
-  /// Validates indices (throws InputError naming the cell) and builds the rest.
+  /// Throws InputError naming the first cell with an index outside
+  /// 0..numberOfPoints-1 or a point repeated.
+  static void CheckCells(int numberOfPoints, const Triangles& cells);
+  /// Validates the cells (CheckCells) and builds the rest.
   static MeshTopology Build(int numberOfPoints, const Triangles& cells);
 
   /// The position (0..2) of vertex v in triangle g, or -1.

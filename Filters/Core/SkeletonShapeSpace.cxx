@@ -49,6 +49,17 @@ void SkeletonMorph::Setup(const Points& source, const Points& target, const std:
     adjacent[j].emplace_back(i, static_cast<int>(b));
   }
 
+  if (rootPoint >= n)
+  {
+    throw InputError("RootPoint " + std::to_string(rootPoint) + " is outside the skeleton's joints 0.." +
+      std::to_string(n - 1) + "; give a joint id, or -1 to root each tree at its lowest joint");
+  }
+  if (rootPoint >= 0 && adjacent[rootPoint].empty())
+  {
+    throw InputError("RootPoint " + std::to_string(rootPoint) +
+      " is a joint on no bone; give a joint of a bone, or -1 to root each tree at its lowest joint");
+  }
+
   this->X0 = source;
   this->X1 = align ? AlignRigidly(target, source).Apply(target) : target;
 
@@ -57,7 +68,7 @@ void SkeletonMorph::Setup(const Points& source, const Points& target, const std:
   this->Order.clear();
   std::vector<bool> seen(n, false);
   std::vector<int> candidates;
-  if (rootPoint >= 0 && rootPoint < n)
+  if (rootPoint >= 0)
   {
     candidates.push_back(rootPoint);
   }

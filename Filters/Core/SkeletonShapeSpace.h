@@ -20,7 +20,8 @@ public:
   /// Validates the bones (indices in range, no bone from a joint to itself,
   /// no cycle: InputError naming the bone) and encodes both poses. Each
   /// tree's root is `rootPoint` if it lies in that tree, else the tree's
-  /// lowest-numbered joint.
+  /// lowest-numbered joint. A `rootPoint` that is not a joint of a bone is an
+  /// InputError naming it; a negative one roots every tree at its lowest joint.
   void Setup(const Points& source, const Points& target, const std::vector<Bone>& bones,
     bool align, int rootPoint = -1);
 

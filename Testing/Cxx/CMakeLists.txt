@@ -15,16 +15,25 @@ foreach (test IN LISTS vtk_tests)
   add_test(NAME Filter.${test} COMMAND ${test})
 endforeach ()
 
+# The filter fuzzer: random poses, hazards and settings through the pipeline.
+add_executable(FuzzFilter FuzzFilter.cxx)
+target_link_libraries(FuzzFilter PRIVATE
+  IsometricMorph::IsometricMorphFilters IsometricMorphCore VTK::IOPLY VTK::CommonExecutionModel VTK::CommonDataModel)
+target_include_directories(FuzzFilter PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Core")
+target_compile_definitions(FuzzFilter PRIVATE ISOMETRICMORPH_DATA_DIR="${ISOMETRICMORPH_DATA_DIR}")
+vtk_module_autoinit(TARGETS FuzzFilter MODULES VTK::IOPLY)
+isometricmorph_add_checked_test(NAME Filter.FuzzFilter EXPECT "defects refused naming the defect, 0 failures"
+  COMMAND "$<TARGET_FILE:FuzzFilter>" 2000 1)
+
 # The C++ example program, run on the bundled horse.
-add_test(NAME Example.MorphPLY
-  COMMAND MorphPLY "${ISOMETRICMORPH_DATA_DIR}/horse-gallop-0001.ply"
-                   "${ISOMETRICMORPH_DATA_DIR}/horse-gallop-0020.ply"
-                   "${CMAKE_CURRENT_BINARY_DIR}/MorphPLY/horse" 5)
-set_tests_properties(Example.MorphPLY PROPERTIES PASS_REGULAR_EXPRESSION "wrote 5 frames")
+isometricmorph_add_checked_test(NAME Example.MorphPLY EXPECT "wrote 5 frames"
+  COMMAND "$<TARGET_FILE:MorphPLY>" "${ISOMETRICMORPH_DATA_DIR}/horse-gallop-0001.ply"
+          "${ISOMETRICMORPH_DATA_DIR}/horse-gallop-0020.ply"
+          "${CMAKE_CURRENT_BINARY_DIR}/MorphPLY/horse" 5)
 
 # Install the project into the build tree, then configure and build an
 # outside CMake project against that install and run it.
-add_test(NAME Install.OutsideProject
+isometricmorph_add_checked_test(NAME Install.OutsideProject EXPECT "outside project morphed 8431 points"
   COMMAND "${CMAKE_COMMAND}"
     -DBUILD_DIR=${PROJECT_BINARY_DIR}
     -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/Install
@@ -33,4 +42,3 @@ add_test(NAME Install.OutsideProject
     "-DGENERATOR=${CMAKE_GENERATOR}"
     -DDATA_DIR=${ISOMETRICMORPH_DATA_DIR}
     -P "${CMAKE_CURRENT_SOURCE_DIR}/Install/RunInstallTest.cmake")
-set_tests_properties(Install.OutsideProject PROPERTIES PASS_REGULAR_EXPRESSION "outside project morphed 8431 points")

@@ -17,10 +17,13 @@ add_link_options(${sanitize})
 set(ISOMETRICMORPH_USE_CHOLMOD OFF CACHE BOOL "" FORCE)
 add_subdirectory("${root}/Filters/Core" core)
 
+include("${root}/CMake/IsometricMorphTesting.cmake")
+
 add_executable(FuzzCore FuzzCore.cxx)
 target_link_libraries(FuzzCore PRIVATE IsometricMorphCore)
-add_test(NAME Sanitize.FuzzCore COMMAND FuzzCore 4000 1)
-set_tests_properties(Sanitize.FuzzCore PROPERTIES PASS_REGULAR_EXPRESSION "0 wrong outputs, 0 crashes")
+target_include_directories(FuzzCore PRIVATE "${root}/Testing/Core")
+isometricmorph_add_checked_test(NAME Sanitize.FuzzCore EXPECT "defects refused naming the defect, 0 failures"
+  COMMAND "$<TARGET_FILE:FuzzCore>" 4000 1)
 
 foreach (test IN ITEMS TestDeformationGradient TestEndpoints TestPaperCandidatesFaithful
     TestPolygonExactness TestRefinement
@@ -45,4 +48,7 @@ if (CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)
   target_link_libraries(TestSupernodalSolve PRIVATE Eigen3::Eigen Boost::headers "${CHOLMOD_LIBRARY}")
   target_compile_definitions(TestSupernodalSolve PRIVATE ISOMETRICMORPH_DATA_DIR="${root}/Data")
   add_test(NAME Sanitize.TestSupernodalSolve COMMAND TestSupernodalSolve)
+else ()
+  isometricmorph_add_skipped_test(Sanitize.TestSupernodalSolve
+    "CHOLMOD was not found (libsuitesparse-dev): no supernodal back-substitution to instrument")
 endif ()

@@ -1,93 +1,95 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// A seeded random fuzzer of the VTK-free core: random meshes and pose pairs
-// (grids with holes, several components, duplicate and degenerate
-// triangles, duplicate points, out-of-range indices, non-finite
-// coordinates, identical poses, flipped triangles), random methods and
-// options, random times. Every case must either be refused with an
-// InputError or give finite points of the right count. Built with
+// A seeded random fuzzer of the VTK-free core (RandomPoses.h): random meshes
+// and skeletons, each valid or with one planted defect, random methods,
+// options and times. A valid case must be morphed: every frame finite, of
+// the right size, starting on the source and ending on the aligned target. A
+// defective case must be refused with an InputError that names its defect.
+// Anything else is a failure and makes the exit code non-zero. Built with
 // AddressSanitizer and UndefinedBehaviorSanitizer by `./run.sh sanitize`.
 //
 //   FuzzCore [cases=400] [seed=1]
 #include "IsometricMorphCore.h"
+#include "RandomPoses.h"
 #include "SkeletonShapeSpace.h"
 
-#include <cmath>
 #include <cstdlib>
 #include <iostream>
-#include <random>
+#include <map>
 
 using namespace imorph;
 
 namespace
 {
-struct Case
+struct Tally
 {
-  Points X0, X1;
-  Triangles Cells;
+  int Morphed = 0, Refused = 0, Failures = 0;
+  std::map<std::string, int> FailuresByHazard;
+
+  void Fail(int k, const std::string& hazard, const std::string& what)
+  {
+    if (++this->Failures <= 20)
+    {
+      std::cerr << "case " << k << " (" << hazard << "): " << what << "\n";
+    }
+    // Tallied by hazard and by the kind of failure (the message's first words).
+    ++this->FailuresByHazard[hazard + ": " + what.substr(0, what.find_first_of(":'0123456789"))];
+  }
+
+  // A refusal: right only if the case has a defect and the message names it.
+  void Refusal(int k, const std::string& hazard, const std::string& defect, const std::string& message)
+  {
+    if (defect.empty())
+    {
+      this->Fail(k, hazard, "a valid input was refused: " + message);
+    }
+    else if (message.find(defect) == std::string::npos)
+    {
+      this->Fail(k, hazard, "refused with '" + message + "', which does not name '" + defect + "'");
+    }
+    else
+    {
+      ++this->Refused;
+    }
+  }
 };
 
-Case RandomMesh(std::mt19937& rng)
+double Diagonal(const Points& x)
 {
-  std::uniform_int_distribution<int> size(2, 9);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const int nx = size(rng), ny = size(rng);
-  Case c;
-  const int n = nx * ny;
-  c.X0.resize(3, n);
-  for (int j = 0; j < ny; ++j)
-  {
-    for (int i = 0; i < nx; ++i)
-    {
-      c.X0.col(j * nx + i) = Vec3(i, j, 0.3 * std::sin(i + 2.0 * j) + 0.05 * unit(rng));
-    }
-  }
-  for (int j = 0; j + 1 < ny; ++j)
-  {
-    for (int i = 0; i + 1 < nx; ++i)
-    {
-      if (unit(rng) < 0.08)
-      {
-        continue; // holes, sometimes splitting the mesh into components
-      }
-      const int a = j * nx + i, b = a + 1, d = a + nx, e = d + 1;
-      c.Cells.push_back({ a, b, e });
-      c.Cells.push_back({ a, e, d });
-    }
-  }
-  // The target: a bend, a twist and a rigid motion, with noise.
-  const double bend = 3.0 * (unit(rng) - 0.5), twist = 4.0 * (unit(rng) - 0.5);
-  c.X1.resize(3, n);
-  for (int v = 0; v < n; ++v)
-  {
-    const Vec3 p = c.X0.col(v);
-    const double a = bend * p.x() / nx, b = twist * p.y() / ny;
-    c.X1.col(v) = Vec3(std::cos(a) * p.x() - std::sin(a) * p.z(), std::cos(b) * p.y() - std::sin(b) * p.z(),
-      std::sin(a) * p.x() + std::cos(a) * p.z() + std::sin(b) * p.y());
-    c.X1.col(v) += 0.01 * Vec3(unit(rng), unit(rng), unit(rng));
-  }
-  // Hazards.
-  const int hazard = std::uniform_int_distribution<int>(0, 11)(rng);
-  if (!c.Cells.empty())
-  {
-    std::uniform_int_distribution<int> pick(0, static_cast<int>(c.Cells.size()) - 1);
-    std::uniform_int_distribution<int> point(0, n - 1);
-    switch (hazard)
-    {
-      case 0: c.Cells.push_back(c.Cells[pick(rng)]); break;                      // duplicate triangle
-      case 1: c.X0.col(c.Cells[pick(rng)][1]) = c.X0.col(c.Cells[0][0]); break;  // degenerate / duplicate point
-      case 2: c.Cells[pick(rng)][2] = n + 5; break;                              // out of range
-      case 3: c.X1.col(point(rng))[0] = std::nan(""); break;                     // non-finite
-      case 4: c.X0.col(point(rng))[1] = INFINITY; break;
-      case 5: c.X1 = c.X0; break;                                                // identical poses
-      case 6: std::swap(c.Cells[pick(rng)][0], c.Cells[pick(rng)][1]); break;    // inconsistent orientation
-      case 7: c.X1.row(2) *= -1.0; break;                                        // mirrored target
-      case 8: c.Cells[pick(rng)][1] = c.Cells[pick(rng)][0]; break;              // repeated point in a cell
-      case 9: c.X1.col(point(rng)) = c.X1.col(point(rng)); break;                // collapsed target point
-      case 10: { const Triangle t = c.Cells[pick(rng)]; c.Cells.push_back({ t[0], t[1], point(rng) }); } break; // non-manifold
-      default: break;
-    }
-  }
-  return c;
+  return x.cols() ? (x.rowwise().maxCoeff() - x.rowwise().minCoeff()).norm() : 0.0;
+}
+
+double MaxDistance(const Points& a, const Points& b)
+{
+  return a.cols() ? (a - b).colwise().norm().maxCoeff() : 0.0;
+}
+
+std::string MethodName(const MorphOptions& o)
+{
+  return o.MorphMethod == Method::Linear ? ", Linear"
+    : o.MorphMethod == Method::DeformationGradient ? ", DeformationGradient"
+    : o.MorphMethod == Method::Refined ? ", Refined"
+    : o.MorphReconstruction == Reconstruction::Paper ? ", Paper" : ", LeastSquares";
+}
+
+MorphOptions RandomOptions(std::mt19937& rng)
+{
+  MorphOptions options;
+  const int method = fuzz::Uniform(rng, 0, 4);
+  options.MorphMethod = method == 0 ? Method::Linear
+    : method == 1                   ? Method::DeformationGradient
+    : method == 2                   ? Method::Refined
+                                    : Method::ShapeSpace;
+  options.MorphReconstruction = method == 4 ? Reconstruction::Paper : Reconstruction::LeastSquares;
+  options.Align = fuzz::Uniform(rng, 0, 3) != 0;
+  options.Weights = fuzz::Uniform(rng, 0, 1) ? DualTree::ArcWeights::Uniform : DualTree::ArcWeights::DihedralChange;
+  const int weighting = fuzz::Uniform(rng, 0, 2);
+  options.Weighting = weighting == 0 ? StitchWeights::Uniform
+    : weighting == 1                 ? StitchWeights::Area
+                                     : StitchWeights::Cotangent;
+  options.Refinement.Iterations = fuzz::Uniform(rng, 0, 3);
+  options.Refinement.NormalWeight = fuzz::Uniform(rng, 0, 1) ? 0.1 : 0.0;
+  options.CandidateBudget = 2048;
+  return options;
 }
 }
 
@@ -96,80 +98,94 @@ int main(int argc, char* argv[])
   const int cases = argc > 1 ? std::atoi(argv[1]) : 400;
   const unsigned seed = argc > 2 ? static_cast<unsigned>(std::atoi(argv[2])) : 1u;
   std::mt19937 rng(seed);
-  int refused = 0, morphed = 0, wrong = 0;
+  Tally meshes, skeletons;
   for (int k = 0; k < cases; ++k)
   {
-    Case c = RandomMesh(rng);
-    MorphOptions options;
-    const int method = std::uniform_int_distribution<int>(0, 4)(rng);
-    options.MorphMethod = method == 0 ? Method::Linear
-      : method == 1                   ? Method::DeformationGradient
-      : method == 2                   ? Method::Refined
-                                      : Method::ShapeSpace;
-    options.MorphReconstruction = method == 4 ? Reconstruction::Paper : Reconstruction::LeastSquares;
-    options.Align = std::uniform_int_distribution<int>(0, 3)(rng) != 0;
-    options.Refinement.Iterations = std::uniform_int_distribution<int>(0, 3)(rng);
-    options.Refinement.NormalWeight = std::uniform_int_distribution<int>(0, 1)(rng) ? 0.1 : 0.0;
-    options.CandidateBudget = 2048;
+    const fuzz::MeshCase c = fuzz::RandomMesh(rng);
+    const MorphOptions options = RandomOptions(rng);
+    const double times[] = { 0.0, 1.0, fuzz::RandomTime(rng) };
     try
     {
       IsometricMorphCore core;
       core.Setup(c.X0, c.X1, c.Cells, options);
-      for (double t : { 0.0, 0.37, 1.0 })
+      if (!c.Defect.empty())
+      {
+        meshes.Fail(k, c.Hazard + MethodName(options), "the defect was not refused: expected an error naming '" + c.Defect + "'");
+        continue;
+      }
+      // Ends within round-off of the poses (the linear blend's rounding at most).
+      const double tolerance = 1e-9 * std::max(1.0, Diagonal(c.X0) + c.X0.cwiseAbs().maxCoeff());
+      for (double t : times)
       {
         const MorphFrame f = core.Evaluate(t);
         if (f.Positions.cols() != c.X0.cols() || !f.Positions.allFinite() ||
-          !f.CellLengthDeviation.allFinite())
+          f.CellLengthDeviation.size() != static_cast<Eigen::Index>(c.Cells.size()) ||
+          !f.CellLengthDeviation.allFinite() || f.PointSpread.size() != c.X0.cols() ||
+          !f.PointSpread.allFinite())
         {
-          ++wrong;
-          std::cerr << "case " << k << ": non-finite or missing output at t = " << t << "\n";
+          meshes.Fail(k, c.Hazard + MethodName(options), "non-finite or missing output at t = " + std::to_string(t));
+        }
+        else if (t == 0.0 && MaxDistance(f.Positions, core.Source()) > tolerance)
+        {
+          meshes.Fail(k, c.Hazard + MethodName(options), "S(0) is " + std::to_string(MaxDistance(f.Positions, core.Source())) +
+              " from the source");
+        }
+        else if (t == 1.0 && MaxDistance(f.Positions, core.AlignedTarget()) > tolerance)
+        {
+          meshes.Fail(k, c.Hazard + MethodName(options), "S(1) is " +
+              std::to_string(MaxDistance(f.Positions, core.AlignedTarget())) + " from the aligned target");
         }
       }
-      ++morphed;
+      ++meshes.Morphed;
     }
-    catch (const InputError&)
+    catch (const InputError& e)
     {
-      ++refused;
+      meshes.Refusal(k, c.Hazard + MethodName(options), c.Defect, e.what());
+    }
+    catch (const std::exception& e)
+    {
+      meshes.Fail(k, c.Hazard + MethodName(options), std::string("failed with an internal error: ") + e.what());
     }
   }
-  // Skeleton forests with random bones (cycles and self-bones included).
-  int skeletons = 0;
   for (int k = 0; k < cases / 4; ++k)
   {
-    const int n = std::uniform_int_distribution<int>(2, 12)(rng);
-    Points a = Points::Random(3, n), b = Points::Random(3, n);
-    std::vector<Bone> bones;
-    for (int v = 1; v < n; ++v)
-    {
-      bones.push_back({ std::uniform_int_distribution<int>(0, v - 1)(rng), v });
-    }
-    if (std::uniform_int_distribution<int>(0, 3)(rng) == 0)
-    {
-      bones.push_back({ std::uniform_int_distribution<int>(0, n - 1)(rng), std::uniform_int_distribution<int>(0, n - 1)(rng) });
-    }
-    if (std::uniform_int_distribution<int>(0, 3)(rng) == 0)
-    {
-      b.col(1) = b.col(0); // a zero-length bone in one pose
-    }
+    const fuzz::SkeletonCase c = fuzz::RandomSkeleton(rng);
     try
     {
       SkeletonMorph morph;
-      morph.Setup(a, b, bones, true);
-      if (!morph.Evaluate(0.5).allFinite())
+      morph.Setup(c.X0, c.X1, c.Bones, fuzz::Uniform(rng, 0, 1) != 0, c.RootPoint);
+      if (!c.Defect.empty())
       {
-        ++wrong;
-        std::cerr << "skeleton case " << k << ": non-finite output\n";
+        skeletons.Fail(k, c.Hazard, "the defect was not refused: expected an error naming '" + c.Defect + "'");
+        continue;
       }
-      ++skeletons;
+      const Points s = morph.Evaluate(fuzz::RandomTime(rng));
+      if (s.cols() != c.X0.cols() || !s.allFinite())
+      {
+        skeletons.Fail(k, c.Hazard, "non-finite or missing output");
+      }
+      ++skeletons.Morphed;
     }
-    catch (const InputError&)
+    catch (const InputError& e)
     {
-      ++refused;
+      skeletons.Refusal(k, c.Hazard, c.Defect, e.what());
+    }
+    catch (const std::exception& e)
+    {
+      skeletons.Fail(k, c.Hazard, std::string("failed with an internal error: ") + e.what());
     }
   }
-  std::cout << "fuzz: " << cases + cases / 4 << " cases tried (seed " << seed << "): " << morphed
-            << " meshes and " << skeletons << " skeletons morphed, " << refused
-            << " refused with an error, " << wrong << " wrong outputs, 0 crashes, 0 sanitizer reports"
-            << " (a crash or a report would have ended this run)\n";
-  return wrong == 0 ? 0 : 1;
+  const int failures = meshes.Failures + skeletons.Failures;
+  std::cout << "fuzz: " << cases + cases / 4 << " cases (seed " << seed << "): " << meshes.Morphed
+            << " meshes and " << skeletons.Morphed << " skeletons morphed, "
+            << meshes.Refused + skeletons.Refused << " defects refused naming the defect, " << failures
+            << " failures\n";
+  for (const Tally* tally : { &meshes, &skeletons })
+  {
+    for (const auto& [hazard, count] : tally->FailuresByHazard)
+    {
+      std::cout << "  " << count << " failures with: " << hazard << "\n";
+    }
+  }
+  return failures == 0 ? 0 : 1;
 }

@@ -11,12 +11,22 @@ add_test(NAME Python.TestPluginImage
           "${ISOMETRICMORPH_PLUGIN_PATH}" -D "${ISOMETRICMORPH_DATA_DIR}"
           -V "${PROJECT_SOURCE_DIR}/Testing/Baselines/TestPluginImage.png"
           -T "${python_image_dir}" --threshold 0.05)
-set_tests_properties(Python.TestPluginImage PROPERTIES LABELS image)
+# The comparison can fail: the same rendering against the C++ horse baseline
+# (same camera and size, another colour map) is reported as a mismatch by the
+# image comparison itself, not by a missing file or a crash.
+isometricmorph_add_checked_test(NAME Python.mismatch-is-caught EXPECT_FAILURE
+  EXPECT "Failed Image Test \\( TestMorphImage-horse-t0.5.png \\)"
+  COMMAND "${PVPYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginImage.py"
+          "${ISOMETRICMORPH_PLUGIN_PATH}" -D "${ISOMETRICMORPH_DATA_DIR}"
+          -V "${PROJECT_SOURCE_DIR}/Testing/Baselines/TestMorphImage-horse-t0.5.png"
+          -T "${python_image_dir}/mismatch" --threshold 0.05)
+set_tests_properties(Python.TestPluginImage Python.mismatch-is-caught PROPERTIES LABELS image)
 
 # The demo's renderers (./run.sh demo), so the demo cannot silently break.
+set(demo_render_done "rendered 5 frames into")
+set(demo_skeleton_done "wrote skeleton.pvd \\([0-9]+ frames\\) and skeleton_strip.png")
 foreach (demo IN ITEMS demo_render demo_skeleton)
-  add_test(NAME Demo.${demo}
+  isometricmorph_add_checked_test(NAME Demo.${demo} EXPECT "${${demo}_done}"
     COMMAND "${PVPYTHON_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/${demo}.py"
             "${ISOMETRICMORPH_PLUGIN_PATH}" "${ISOMETRICMORPH_DATA_DIR}" "${CMAKE_CURRENT_BINARY_DIR}")
-  set_tests_properties(Demo.${demo} PROPERTIES PASS_REGULAR_EXPRESSION "rendered 5 frames|skeleton_strip.png")
 endforeach ()

@@ -28,7 +28,8 @@ lut = GetColorTransferFunction("EdgeLengthDeviation")
 lut.ApplyPreset("Reds", True)
 lut.InvertTransferFunction()
 lut.AutomaticRescaleRangeMode = "Never"
-lut.RescaleTransferFunction(0.0, 0.3)
+# The range of the default method's own deviations, so that a change of them shows.
+lut.RescaleTransferFunction(0.0, 0.02)
 
 scene = GetAnimationScene()
 scene.UpdateAnimationUsingDataTimeSteps()

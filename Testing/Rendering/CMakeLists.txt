@@ -24,3 +24,10 @@ add_test(NAME Image.mismatch-is-caught
   COMMAND TestMorphImage polygon-t0.5 --expect-mismatch -D "${ISOMETRICMORPH_DATA_DIR}"
     -V "${ISOMETRICMORPH_BASELINE_DIR}/TestMorphImage-polygon-t0.png" -T "${image_output_dir}/mismatch")
 set_tests_properties(Image.mismatch-is-caught PROPERTIES LABELS image)
+
+# A regression of the default method's quality shows: the horse with every
+# deviation doubled no longer matches its baseline.
+add_test(NAME Image.doubled-deviation-is-caught
+  COMMAND TestMorphImage horse-t0.5 --deviation-scale 2 --expect-mismatch -D "${ISOMETRICMORPH_DATA_DIR}"
+    -V "${ISOMETRICMORPH_BASELINE_DIR}/TestMorphImage-horse-t0.5.png" -T "${image_output_dir}/doubled")
+set_tests_properties(Image.doubled-deviation-is-caught PROPERTIES LABELS image)

@@ -2,12 +2,15 @@
 // Regression images of the morph: renders one scene with a fixed camera and
 // image size and compares it with its baseline (vtkRegressionTestImageThreshold).
 //
-//   TestMorphImage <scene> [--expect-mismatch] -D <data dir> -V <baseline.png> -T <output dir>
+//   TestMorphImage <scene> [--expect-mismatch] [--deviation-scale s]
+//                  -D <data dir> -V <baseline.png> -T <output dir>
 //
 // Scenes: polygon-t0, polygon-t0.5, polygon-t1 (the sine strip), horse-t0.5
-// (coloured by EdgeLengthDeviation), skeleton-t0.5. With --expect-mismatch
-// the test passes only if the comparison reports a mismatch: it proves that
-// a changed picture is caught.
+// (coloured by EdgeLengthDeviation on 0 to 0.02, the range of the default
+// method's own deviations), skeleton-t0.5. With --expect-mismatch the test
+// passes only if the comparison reports a mismatch: it proves that a changed
+// picture is caught. --deviation-scale multiplies the horse's deviations
+// before they are coloured, as a regression of the morph's quality would.
 #include "SyntheticMeshes.h"
 #include "vtkIsometricMorph.h"
 
@@ -15,6 +18,7 @@
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
+#include "vtkDoubleArray.h"
 #include "vtkLookupTable.h"
 #include "vtkNew.h"
 #include "vtkPLYReader.h"
@@ -87,6 +91,8 @@ int main(int argc, char* argv[])
   {
     expectMismatch = expectMismatch || !std::strcmp(argv[i], "--expect-mismatch");
   }
+  const std::string scale = Arg(argc, argv, "--deviation-scale");
+  const double deviationScale = scale.empty() ? 1.0 : std::stod(scale);
 
   vtkNew<vtkIsometricMorph> morph;
   vtkNew<vtkRenderer> renderer;
@@ -129,7 +135,7 @@ int main(int argc, char* argv[])
     mapper->SetInputConnection(morph->GetOutputPort());
     mapper->SetScalarModeToUseCellFieldData();
     mapper->SelectColorArray("EdgeLengthDeviation");
-    mapper->SetScalarRange(0.0, 0.3);
+    mapper->SetScalarRange(0.0, 0.02);
     vtkNew<vtkLookupTable> lut;
     lut->SetHueRange(0.0, 0.0);
     lut->SetSaturationRange(0.0, 1.0);
@@ -169,6 +175,20 @@ int main(int argc, char* argv[])
   {
     std::cerr << scene << ": the morph produced no output\n";
     return 1;
+  }
+  vtkNew<vtkPolyData> scaled;
+  if (deviationScale != 1.0)
+  {
+    // The same frame with its deviations scaled, rendered in its place.
+    scaled->ShallowCopy(morph->GetOutput());
+    vtkNew<vtkDoubleArray> deviation;
+    deviation->DeepCopy(scaled->GetCellData()->GetArray("EdgeLengthDeviation"));
+    for (vtkIdType c = 0; c < deviation->GetNumberOfValues(); ++c)
+    {
+      deviation->SetValue(c, deviationScale * deviation->GetValue(c));
+    }
+    scaled->GetCellData()->AddArray(deviation);
+    mapper->SetInputData(scaled);
   }
   vtkNew<vtkRenderWindow> window;
   window->SetSize(400, 300);

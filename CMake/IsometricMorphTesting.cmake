@@ -1,0 +1,21 @@
+# How the project declares its tests. Every test is judged by its exit code;
+# these add what an exit code alone cannot say.
+
+set(_isometricmorph_run_checked "${CMAKE_CURRENT_LIST_DIR}/RunChecked.cmake")
+
+# A test that passes only when COMMAND exits 0 and prints a line matching
+# EXPECT (its proof of having done the work). With EXPECT_FAILURE, a negative
+# control: COMMAND must fail, with output matching EXPECT.
+function(isometricmorph_add_checked_test)
+  cmake_parse_arguments(PARSE_ARGV 0 arg "EXPECT_FAILURE" "NAME;EXPECT" "COMMAND")
+  add_test(NAME "${arg_NAME}"
+    COMMAND "${CMAKE_COMMAND}" "-DEXPECT=${arg_EXPECT}" "-DEXPECT_FAILURE=${arg_EXPECT_FAILURE}"
+      -P "${_isometricmorph_run_checked}" -- ${arg_COMMAND})
+endfunction()
+
+# A test whose optional dependency is missing: it shows in CTest's summary as
+# skipped, and its output gives the reason, instead of silently not existing.
+function(isometricmorph_add_skipped_test name reason)
+  add_test(NAME "${name}" COMMAND "${CMAKE_COMMAND}" -E echo "skipped: ${reason}")
+  set_tests_properties("${name}" PROPERTIES SKIP_REGULAR_EXPRESSION "skipped: ")
+endfunction()
