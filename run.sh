@@ -82,10 +82,19 @@ demo() {
   ls "$out" | sed -n '1,3p;$p'
 }
 
+# CTest lists skipped tests without their reasons; each one prints its reason.
+skip_reasons() {
+  awk '/^[0-9]+\/[0-9]+ Testing: /{name=$3} /^skipped: /{print "== " name " was skipped: " substr($0, 10)}' \
+    "$1/Testing/Temporary/LastTest.log" 2>/dev/null || true
+}
+
 run_tests() {
   build
   cd "$BUILD"
-  xvfb ctest --output-on-failure --no-tests=error -j 2
+  local rc=0
+  xvfb ctest --output-on-failure --no-tests=error -j 2 || rc=$?
+  skip_reasons "$BUILD"
+  return $rc
 }
 
 # Regenerate every baseline image from the current build. Only after looking
@@ -120,7 +129,10 @@ sanitize_build() {
 
 sanitize() {
   sanitize_build
-  (cd "$SANITIZE" && ctest --output-on-failure --no-tests=error -j 2)
+  local rc=0
+  (cd "$SANITIZE" && ctest --output-on-failure --no-tests=error -j 2) || rc=$?
+  skip_reasons "$SANITIZE"
+  return $rc
 }
 
 # Long fuzzing runs: the seeded fuzzers with N cases each (both exit non-zero

@@ -16,6 +16,7 @@ endfunction()
 # A test whose optional dependency is missing: it shows in CTest's summary as
 # skipped, and its output gives the reason, instead of silently not existing.
 function(isometricmorph_add_skipped_test name reason)
+  message(STATUS "IsometricMorph: ${name} will be skipped: ${reason}")
   add_test(NAME "${name}" COMMAND "${CMAKE_COMMAND}" -E echo "skipped: ${reason}")
   set_tests_properties("${name}" PROPERTIES SKIP_REGULAR_EXPRESSION "skipped: ")
 endfunction()

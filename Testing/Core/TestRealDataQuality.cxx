@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Quality on real pose pairs: relative RMS edge-length error against the
-// interpolated lengths at t = 0.5, as a fraction of the linear blend's, and
-// sanity of every frame (finite points, no triangle collapsed to zero area
-// that was not already degenerate in a pose).
+// interpolated lengths at t = 0.5 (Documentation/metrics.md), for the shape
+// space as a fraction of the linear blend's, for the default (Refined) and
+// DeformationGradient as absolute bounds set just above today's errors, so
+// that a regression of either fails here; and sanity of every frame (finite
+// points, no triangle collapsed to zero area that was not already degenerate
+// in a pose).
 #include "TestHelpers.h"
 
 #include <Eigen/Geometry>
@@ -18,6 +21,9 @@ struct Pair
   const char* Target;
   double LeastSquaresRatio; // bound on LeastSquares / Linear
   double PaperRatio;        // bound on Paper / Linear (0: only finite required)
+  // Absolute bounds, about 1.2 times the errors measured when they were set.
+  double RefinedRms; // the default method
+  double DeformationGradientRms;
 };
 
 double MinArea(const MeshTopology& topo, const Points& x, int g)
@@ -27,18 +33,43 @@ double MinArea(const MeshTopology& topo, const Points& x, int g)
 }
 }
 
+namespace
+{
+// The default method and the deformation gradient, each held to an absolute bound.
+void CheckAbsolute(const Pair& p, const PlyMesh& a, const PlyMesh& b)
+{
+  for (Method method : { Method::Refined, Method::DeformationGradient })
+  {
+    MorphOptions options;
+    options.MorphMethod = method;
+    IsometricMorphCore core;
+    core.Setup(a.X, b.X, a.Cells, options);
+    const MorphFrame f = core.Evaluate(0.5);
+    const FrameMetrics m = MeasureFrame(core.Topology(), core.Source(), core.AlignedTarget(), f.Positions, 0.5);
+    const std::string name =
+      std::string(p.Name) + (method == Method::Refined ? " Refined (default)" : " DeformationGradient");
+    std::cout << name << ": relative RMS edge-length error " << m.RelativeRmsLengthError << "\n";
+    test::Check(f.Positions.allFinite(), name + ": every point finite");
+    test::CheckAtMost(m.RelativeRmsLengthError, method == Method::Refined ? p.RefinedRms : p.DeformationGradientRms,
+      name + ": relative RMS edge-length error");
+  }
+}
+}
+
 int main()
 {
   const Pair pairs[] = {
-    { "horse", "horse-gallop-0001.ply", "horse-gallop-0020.ply", 0.30, 0.0 },
-    { "elephant", "elephant-pose-reference.ply", "elephant-pose-2.ply", 0.35, 0.0 },
-    { "cactus", "cactus-0.ply", "cactus-18.ply", 0.15, 0.5 },
-    { "hand", "hand-0.ply", "hand-20.ply", 0.35, 0.0 },
+    { "horse", "horse-gallop-0001.ply", "horse-gallop-0020.ply", 0.30, 0.0, 0.0082, 0.037 },
+    { "elephant", "elephant-pose-reference.ply", "elephant-pose-2.ply", 0.35, 0.0, 0.0050, 0.0100 },
+    { "cactus", "cactus-0.ply", "cactus-18.ply", 0.15, 0.5, 0.00013, 0.00051 },
+    { "hand", "hand-0.ply", "hand-20.ply", 0.35, 0.0, 0.0078, 0.0146 },
+    { "camel", "camel-01.ply", "camel-02.ply", 0.35, 0.0, 0.0076, 0.0144 },
   };
   for (const Pair& p : pairs)
   {
     const PlyMesh a = ReadPly(test::DataFile(p.Source));
     const PlyMesh b = ReadPly(test::DataFile(p.Target));
+    CheckAbsolute(p, a, b);
     double linear = 0.0;
     for (Method method : { Method::Linear, Method::ShapeSpace })
     {

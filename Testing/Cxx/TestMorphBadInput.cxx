@@ -92,16 +92,74 @@ int main()
   ExpectError("empty source", empty, horse1, "Input (port 0, source pose) is empty (0 points, 0 cells)");
   ExpectError("empty target", horse0, empty, "Target (port 1, target pose) is empty (0 points, 0 cells)");
 
+  // A triangle fewer in the target.
+  auto fewer = Copy(horse1);
+  {
+    vtkNew<vtkCellArray> kept;
+    vtkIdType npts;
+    const vtkIdType* ids;
+    vtkCellArray* all = horse1->GetPolys();
+    for (all->InitTraversal(); all->GetNextCell(npts, ids) && kept->GetNumberOfCells() + 1 < all->GetNumberOfCells();)
+    {
+      kept->InsertNextCell(npts, ids);
+    }
+    fewer->SetPolys(kept);
+  }
+  ExpectError("different cell counts", horse0, fewer,
+    "Input (port 0, source pose) has 16843 triangles but Target (port 1, target pose) has 16842");
+
+  // Triangle strips, in both poses.
+  auto strip0 = Copy(horse0), strip1 = Copy(horse1);
+  for (vtkPolyData* pd : { strip0.Get(), strip1.Get() })
+  {
+    vtkNew<vtkCellArray> strips;
+    const vtkIdType s[4] = { 0, 1, 2, 3 };
+    strips->InsertNextCell(4, s);
+    pd->SetStrips(strips);
+  }
+  ExpectError("triangle strips", strip0, strip1, "Input (port 0, source pose) has 1 triangle strips");
+
+  // Vertex cells alone: no triangles, no lines.
+  vtkNew<vtkPolyData> verts0, verts1;
+  for (auto [pd, from] : { std::make_pair(verts0.Get(), horse0.Get()), std::make_pair(verts1.Get(), horse1.Get()) })
+  {
+    pd->SetPoints(from->GetPoints());
+    vtkNew<vtkCellArray> verts;
+    for (vtkIdType v : { 0, 5, 9 })
+    {
+      verts->InsertNextCell(1, &v);
+    }
+    pd->SetVerts(verts);
+  }
+  ExpectError("vertex cells alone", verts0, verts1, "Input (port 0, source pose) has 3 vertex cells");
+
+  // A triangle referring to a point that does not exist, and one repeating a point.
+  auto outside0 = Copy(horse0), outside1 = Copy(horse1), repeated0 = Copy(horse0), repeated1 = Copy(horse1);
+  const vtkIdType beyond[3] = { 0, 1, 99999 }, twice[3] = { 8, 8, 9 };
+  for (vtkPolyData* pd : { outside0.Get(), outside1.Get() })
+  {
+    pd->GetPolys()->ReplaceCellAtId(3, 3, beyond);
+  }
+  for (vtkPolyData* pd : { repeated0.Get(), repeated1.Get() })
+  {
+    pd->GetPolys()->ReplaceCellAtId(3, 3, twice);
+  }
+  ExpectError("index out of range", outside0, outside1, "triangle 3 refers to point 99999, outside 0..8430");
+  ExpectError("repeated index", repeated0, repeated1, "triangle 3 repeats a point (8, 8, 9)");
+
   // A requested time that is not finite.
+  for (const double t : { std::nan(""), double(INFINITY), -double(INFINITY) })
   {
     vtkNew<vtkIsometricMorph> morph;
     vtkNew<ErrorCapture> errors;
     morph->AddObserver(vtkCommand::ErrorEvent, errors);
     morph->SetInputData(0, horse0);
     morph->SetTargetData(horse1);
-    morph->UpdateTimeStep(std::nan(""));
-    test::Check(errors->Message.find("the requested time nan is not finite") != std::string::npos,
-      "non-finite time: expected an error naming it, got '" + errors->Message + "'");
+    morph->UpdateTimeStep(t);
+    const std::string expected = std::string("the requested time ") +
+      (std::isnan(t) ? "nan" : t > 0 ? "inf" : "-inf") + " is not finite";
+    test::Check(errors->Message.find(expected) != std::string::npos,
+      "non-finite time: expected an error containing '" + expected + "', got '" + errors->Message + "'");
     test::Check(morph->GetOutput()->GetNumberOfPoints() == 0, "non-finite time: empty output");
   }
 

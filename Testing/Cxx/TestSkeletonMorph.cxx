@@ -42,9 +42,11 @@ double Diagonal(vtkPolyData* pd)
   return pd->GetLength();
 }
 
-void ExpectRefused(const char* name, vtkPolyData* a, vtkPolyData* b, const std::string& expected)
+void ExpectRefused(const char* name, vtkPolyData* a, vtkPolyData* b, const std::string& expected,
+  vtkIdType rootPoint = -1)
 {
   vtkNew<vtkIsometricMorph> morph;
+  morph->SetRootPoint(rootPoint);
   vtkNew<ErrorCapture> errors;
   morph->AddObserver(vtkCommand::ErrorEvent, errors);
   morph->SetInputData(0, a);
@@ -164,5 +166,75 @@ int main()
 
   auto hand = ReadPose("hand-0.ply");
   ExpectRefused("point counts", s0, hand, "30 points but Target (port 1, target pose) has 1515");
+
+  // A line of one point among the bones.
+  vtkNew<vtkPolyData> stub0, stub1;
+  stub0->DeepCopy(s0);
+  stub1->DeepCopy(s1);
+  for (vtkPolyData* pd : { stub0.Get(), stub1.Get() })
+  {
+    const vtkIdType one[1] = { 4 };
+    pd->GetLines()->InsertNextCell(1, one);
+  }
+  ExpectRefused("one-point line", stub0, stub1, "Input (port 0, source pose) line cell 29 has 1 point");
+
+  // A skeleton against a triangle mesh of as many points.
+  vtkNew<vtkPolyData> surface;
+  surface->SetPoints(s1->GetPoints());
+  surface->SetPolys(tris);
+  ExpectRefused("skeleton against a mesh", s0, surface,
+    "Input (port 0, source pose) is a skeleton but Target (port 1, target pose) is a triangle mesh");
+
+  // A root that is not a joint: out of range, also beyond what an int holds.
+  ExpectRefused("RootPoint out of range", s0, s1, "RootPoint 30 is outside the skeleton's joints 0..29", 30);
+  ExpectRefused("RootPoint far out of range", s0, s1, "is outside the skeleton's joints 0..29",
+    vtkIdType(1) << 32);
+  // A root on a joint of no bone: a joint added without a line.
+  vtkNew<vtkPolyData> lone0, lone1;
+  lone0->DeepCopy(s0);
+  lone1->DeepCopy(s1);
+  for (vtkPolyData* pd : { lone0.Get(), lone1.Get() })
+  {
+    pd->GetPoints()->InsertNextPoint(0.0, 0.0, 0.0);
+  }
+  ExpectRefused("RootPoint on no bone", lone0, lone1, "RootPoint 30 is a joint on no bone", 30);
+
+  // Vertex cells beside the bones: vtkPolyData numbers them first, so the
+  // bones' deviations follow them in the cell array.
+  {
+    vtkNew<vtkPolyData> marked0, marked1;
+    marked0->DeepCopy(s0);
+    marked1->DeepCopy(s1);
+    for (vtkPolyData* pd : { marked0.Get(), marked1.Get() })
+    {
+      vtkNew<vtkCellArray> verts;
+      for (vtkIdType v : { 0, 7 })
+      {
+        verts->InsertNextCell(1, &v);
+      }
+      pd->SetVerts(verts);
+    }
+    auto deviations = [](vtkPolyData* a, vtkPolyData* b) {
+      vtkNew<vtkIsometricMorph> morph;
+      morph->SetMethodToLinear(); // the linear blend's bones deviate, so the values are telling
+      morph->SetInputData(0, a);
+      morph->SetTargetData(b);
+      morph->UpdateTimeStep(0.5);
+      vtkNew<vtkPolyData> out;
+      out->DeepCopy(morph->GetOutput());
+      return vtkSmartPointer<vtkPolyData>(out.Get());
+    };
+    auto plain = deviations(s0, s1), marked = deviations(marked0, marked1);
+    vtkDataArray* a = plain->GetCellData()->GetArray("EdgeLengthDeviation");
+    vtkDataArray* b = marked->GetCellData()->GetArray("EdgeLengthDeviation");
+    test::Check(a && b && b->GetNumberOfTuples() == marked->GetNumberOfCells() && b->GetNumberOfTuples() == 31,
+      "vertex cells and bones: one deviation per cell");
+    bool same = a && b && b->GetTuple1(0) == 0.0 && b->GetTuple1(1) == 0.0;
+    for (vtkIdType c = 0; same && c < 29; ++c)
+    {
+      same = a->GetTuple1(c) == b->GetTuple1(c + 2);
+    }
+    test::Check(same, "vertex cells and bones: 0 for the vertex cells, each bone's deviation on its own line");
+  }
   return test::Finish("TestSkeletonMorph");
 }
