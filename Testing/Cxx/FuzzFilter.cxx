@@ -11,6 +11,7 @@
 // the inputs stay untouched. Any other outcome is a failure.
 //
 //   FuzzFilter [cases=400] [seed=1]
+#include "FuzzTally.h"
 #include "MorphTestUtilities.h"
 #include "RandomPoses.h"
 #include "vtkIsometricMorph.h"
@@ -26,7 +27,6 @@
 
 #include <cstdlib>
 #include <limits>
-#include <map>
 #include <sstream>
 
 namespace fuzz = imorph::fuzz;
@@ -329,21 +329,6 @@ std::string Fingerprint(vtkPolyData* pd)
   return s.str();
 }
 
-struct Tally
-{
-  int Morphed = 0, Refused = 0, Failures = 0;
-  std::map<std::string, int> FailuresByHazard;
-  void Fail(int k, const std::string& hazard, const std::string& what)
-  {
-    if (++this->Failures <= 20)
-    {
-      std::cerr << "case " << k << " (" << hazard << "): " << what << "\n";
-    }
-    // Tallied by hazard and by the kind of failure (the message's first words).
-    ++this->FailuresByHazard[hazard + ": " + what.substr(0, what.find_first_of(":'0123456789"))];
-  }
-};
-
 // Updates the filter for the case; returns what was wrong, or "" if nothing.
 std::string Run(vtkIsometricMorph* morph, const FilterCase& c)
 {
@@ -449,7 +434,7 @@ int main(int argc, char* argv[])
   const int cases = argc > 1 ? std::atoi(argv[1]) : 400;
   const unsigned seed = argc > 2 ? static_cast<unsigned>(std::atoi(argv[2])) : 1u;
   std::mt19937 rng(seed);
-  Tally tally;
+  fuzz::Tally tally;
   vtkSmartPointer<vtkIsometricMorph> morph;
   for (int k = 0; k < cases; ++k)
   {
@@ -481,9 +466,6 @@ int main(int argc, char* argv[])
   }
   std::cout << "fuzz filter: " << cases << " cases (seed " << seed << "): " << tally.Morphed << " morphed, "
             << tally.Refused << " defects refused naming the defect, " << tally.Failures << " failures\n";
-  for (const auto& [hazard, count] : tally.FailuresByHazard)
-  {
-    std::cout << "  " << count << " failures with: " << hazard << "\n";
-  }
+  tally.PrintFailures();
   return tally.Failures == 0 ? 0 : 1;
 }

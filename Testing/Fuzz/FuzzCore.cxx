@@ -8,51 +8,18 @@
 // AddressSanitizer and UndefinedBehaviorSanitizer by `./run.sh sanitize`.
 //
 //   FuzzCore [cases=400] [seed=1]
+#include "FuzzTally.h"
 #include "IsometricMorphCore.h"
 #include "RandomPoses.h"
 #include "SkeletonShapeSpace.h"
 
 #include <cstdlib>
 #include <iostream>
-#include <map>
 
 using namespace imorph;
 
 namespace
 {
-struct Tally
-{
-  int Morphed = 0, Refused = 0, Failures = 0;
-  std::map<std::string, int> FailuresByHazard;
-
-  void Fail(int k, const std::string& hazard, const std::string& what)
-  {
-    if (++this->Failures <= 20)
-    {
-      std::cerr << "case " << k << " (" << hazard << "): " << what << "\n";
-    }
-    // Tallied by hazard and by the kind of failure (the message's first words).
-    ++this->FailuresByHazard[hazard + ": " + what.substr(0, what.find_first_of(":'0123456789"))];
-  }
-
-  // A refusal: right only if the case has a defect and the message names it.
-  void Refusal(int k, const std::string& hazard, const std::string& defect, const std::string& message)
-  {
-    if (defect.empty())
-    {
-      this->Fail(k, hazard, "a valid input was refused: " + message);
-    }
-    else if (message.find(defect) == std::string::npos)
-    {
-      this->Fail(k, hazard, "refused with '" + message + "', which does not name '" + defect + "'");
-    }
-    else
-    {
-      ++this->Refused;
-    }
-  }
-};
-
 double Diagonal(const Points& x)
 {
   return x.cols() ? (x.rowwise().maxCoeff() - x.rowwise().minCoeff()).norm() : 0.0;
@@ -98,7 +65,7 @@ int main(int argc, char* argv[])
   const int cases = argc > 1 ? std::atoi(argv[1]) : 400;
   const unsigned seed = argc > 2 ? static_cast<unsigned>(std::atoi(argv[2])) : 1u;
   std::mt19937 rng(seed);
-  Tally meshes, skeletons;
+  fuzz::Tally meshes, skeletons;
   for (int k = 0; k < cases; ++k)
   {
     const fuzz::MeshCase c = fuzz::RandomMesh(rng);
@@ -180,12 +147,7 @@ int main(int argc, char* argv[])
             << " meshes and " << skeletons.Morphed << " skeletons morphed, "
             << meshes.Refused + skeletons.Refused << " defects refused naming the defect, " << failures
             << " failures\n";
-  for (const Tally* tally : { &meshes, &skeletons })
-  {
-    for (const auto& [hazard, count] : tally->FailuresByHazard)
-    {
-      std::cout << "  " << count << " failures with: " << hazard << "\n";
-    }
-  }
+  meshes.PrintFailures();
+  skeletons.PrintFailures();
   return failures == 0 ? 0 : 1;
 }
