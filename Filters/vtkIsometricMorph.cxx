@@ -19,7 +19,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -88,7 +87,8 @@ bool ExtractCells(vtkPolyData* pd, int port, PoseCells& cells, std::string& erro
     {
       if (npts < 2)
       {
-        msg << PortName(port) << " line cell " << c << " has " << npts << " point; a bone needs two";
+        msg << PortName(port) << " line cell " << cells.FirstLineCell + c << " has " << npts
+            << " point; a bone needs two";
         error = msg.str();
         return false;
       }
@@ -370,7 +370,7 @@ int vtkIsometricMorph::RequestData(vtkInformation* vtkNotUsed(request),
       {
         in.Skeleton.Setup(ToPoints(source->GetPoints()), ToPoints(target->GetPoints()), cells.Bones,
           options.Align,
-          static_cast<int>(std::min<vtkIdType>(this->RootPoint, std::numeric_limits<int>::max())));
+          static_cast<long long>(this->RootPoint));
       }
       else
       {

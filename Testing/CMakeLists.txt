@@ -16,7 +16,7 @@ if (ISOMETRICMORPH_HAVE_CHOLMOD_BUILD)
   list(APPEND core_tests TestSupernodalSolve) # the CHOLMOD build's own back-substitution
 else ()
   isometricmorph_add_skipped_test(Core.TestSupernodalSolve
-    "CHOLMOD was not found (libsuitesparse-dev), so the build solves with Eigen's SimplicialLDLT and has no supernodal back-substitution to test")
+    "this build does not use CHOLMOD (libsuitesparse-dev not found, or ISOMETRICMORPH_USE_CHOLMOD off), so it solves with Eigen's SimplicialLDLT and has no supernodal back-substitution to test")
 endif ()
 foreach (test IN LISTS core_tests)
   add_executable(${test} Core/${test}.cxx)

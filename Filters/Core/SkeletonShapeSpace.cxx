@@ -10,7 +10,7 @@ namespace imorph
 {
 
 void SkeletonMorph::Setup(const Points& source, const Points& target, const std::vector<Bone>& bones,
-  bool align, int rootPoint)
+  bool align, long long rootPoint)
 {
   const int n = static_cast<int>(source.cols());
   if (target.cols() != source.cols())
@@ -54,7 +54,8 @@ void SkeletonMorph::Setup(const Points& source, const Points& target, const std:
     throw InputError("RootPoint " + std::to_string(rootPoint) + " is outside the skeleton's joints 0.." +
       std::to_string(n - 1) + "; give a joint id, or -1 to root each tree at its lowest joint");
   }
-  if (rootPoint >= 0 && adjacent[rootPoint].empty())
+  const int root = static_cast<int>(rootPoint); // below n from here on
+  if (rootPoint >= 0 && adjacent[root].empty())
   {
     throw InputError("RootPoint " + std::to_string(rootPoint) +
       " is a joint on no bone; give a joint of a bone, or -1 to root each tree at its lowest joint");
@@ -70,7 +71,7 @@ void SkeletonMorph::Setup(const Points& source, const Points& target, const std:
   std::vector<int> candidates;
   if (rootPoint >= 0)
   {
-    candidates.push_back(rootPoint);
+    candidates.push_back(root);
   }
   for (int v = 0; v < n; ++v)
   {

@@ -23,7 +23,7 @@ public:
   /// lowest-numbered joint. A `rootPoint` that is not a joint of a bone is an
   /// InputError naming it; a negative one roots every tree at its lowest joint.
   void Setup(const Points& source, const Points& target, const std::vector<Bone>& bones,
-    bool align, int rootPoint = -1);
+    bool align, long long rootPoint = -1);
 
   /// S(t). Joints in no bone follow the linear blend of the aligned poses.
   Points Evaluate(double t) const;

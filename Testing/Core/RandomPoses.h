@@ -189,12 +189,12 @@ inline MeshCase RandomMesh(std::mt19937& rng)
     case 11:
       c.Hazard = "index out of range";
       c.Cells[g][2] = n + Uniform(rng, 0, 5);
-      c.Defect = "triangle " + std::to_string(g) + " refers to point " + std::to_string(c.Cells[g][2]);
+      c.Defect = "triangle " + std::to_string(g) + " refers to point " + std::to_string(c.Cells[g][2]) + ", outside";
       break;
     case 12:
       c.Hazard = "negative index";
       c.Cells[g][0] = -1 - Uniform(rng, 0, 3);
-      c.Defect = "triangle " + std::to_string(g) + " refers to point " + std::to_string(c.Cells[g][0]);
+      c.Defect = "triangle " + std::to_string(g) + " refers to point " + std::to_string(c.Cells[g][0]) + ", outside";
       break;
     case 13:
       c.Hazard = "repeated index in a triangle";
@@ -220,7 +220,7 @@ inline MeshCase RandomMesh(std::mt19937& rng)
       {
         c.X1.rightCols(k).setOnes();
       }
-      c.Defect = std::to_string(n) + " points but the target pose has " + std::to_string(c.X1.cols());
+      c.Defect = " " + std::to_string(n) + " points but the target pose has " + std::to_string(c.X1.cols()) + ";";
       break;
     }
     default:
@@ -269,7 +269,7 @@ inline SkeletonCase RandomSkeleton(std::mt19937& rng)
     case 2:
       c.Hazard = "root out of range";
       c.RootPoint = n + Uniform(rng, 0, 3);
-      c.Defect = "RootPoint " + std::to_string(c.RootPoint);
+      c.Defect = "RootPoint " + std::to_string(c.RootPoint) + " is outside";
       break;
     case 3:
     {

@@ -39,6 +39,6 @@ isometricmorph_add_checked_test(NAME Install.OutsideProject EXPECT "outside proj
     -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/Install
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/Install
     -DVTK_DIR=${VTK_DIR}
-    "-DGENERATOR=${CMAKE_GENERATOR}"
+    "-DGENERATOR=${CMAKE_GENERATOR}" "-DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}"
     -DDATA_DIR=${ISOMETRICMORPH_DATA_DIR}
     -P "${CMAKE_CURRENT_SOURCE_DIR}/Install/RunInstallTest.cmake")

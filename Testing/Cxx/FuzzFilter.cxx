@@ -104,7 +104,7 @@ std::string FilterDefect(const std::string& coreDefect, vtkIdType n0, vtkIdType 
 {
   if (coreDefect.find("points but the target pose has") != std::string::npos)
   {
-    return Source + " has " + std::to_string(n0) + " points but " + Target + " has " + std::to_string(n1);
+    return Source + " has " + std::to_string(n0) + " points but " + Target + " has " + std::to_string(n1) + ";";
   }
   return coreDefect;
 }

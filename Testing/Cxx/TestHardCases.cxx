@@ -10,6 +10,8 @@
 
 #include "vtkAppendPolyData.h"
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
 #include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkMath.h"
@@ -199,6 +201,79 @@ int main()
   std::cout << "degenerate + duplicate: " << dirtyRms << " (clean " << handRms << ")\n";
   test::Check(Finite(dirtyMid), "degenerate triangle, duplicate point and triangle: finite points");
   test::Check(dirtyRms <= 1.5 * handRms, "degenerate triangle, duplicate point and triangle: clean error bound");
+
+  // A degenerate triangle in the middle of the cell list: every triangle's
+  // deviation stays in its own slot. The linear blend without alignment puts
+  // every point where it would be without the degenerate triangle, so the
+  // others' values match the clean mesh's bit for bit; the degenerate one
+  // is measured against the blend of its own edge lengths.
+  {
+    const vtkIdType at = 5;
+    auto middle0 = Copy(hand0), middle1 = Copy(hand1);
+    for (vtkPolyData* pd : { middle0.Get(), middle1.Get() })
+    {
+      double p[3];
+      pd->GetPoint(0, p);
+      const vtkIdType dup = pd->GetPoints()->InsertNextPoint(p);
+      vtkNew<vtkIdList> ids;
+      pd->GetCellPoints(0, ids);
+      const vtkIdType degenerate[3] = { 0, ids->GetId(1), dup };
+      vtkNew<vtkCellArray> polys;
+      for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
+      {
+        if (c == at)
+        {
+          polys->InsertNextCell(3, degenerate);
+        }
+        pd->GetCellPoints(c, ids);
+        polys->InsertNextCell(ids);
+      }
+      pd->SetPolys(polys);
+    }
+    auto deviations = [](vtkPolyData* a, vtkPolyData* b) {
+      vtkNew<vtkIsometricMorph> morph;
+      morph->SetMethodToLinear();
+      morph->SetAlignment(false);
+      morph->SetInputData(0, a);
+      morph->SetTargetData(b);
+      morph->UpdateTimeStep(0.5);
+      return Copy(morph->GetOutput());
+    };
+    auto clean = deviations(hand0, hand1), dirty = deviations(middle0, middle1);
+    vtkDataArray* d0 = clean->GetCellData()->GetArray("EdgeLengthDeviation");
+    vtkDataArray* d1 = dirty->GetCellData()->GetArray("EdgeLengthDeviation");
+    bool inPlace = d0 && d1 && d1->GetNumberOfTuples() == d0->GetNumberOfTuples() + 1;
+    for (vtkIdType c = 0; inPlace && c < d0->GetNumberOfTuples(); ++c)
+    {
+      inPlace = d1->GetTuple1(c < at ? c : c + 1) == d0->GetTuple1(c);
+    }
+    test::Check(inPlace, "degenerate triangle in the middle: every other triangle's deviation in its own slot");
+    // Its own deviation: its edges at t = 0.5 against the blend of their lengths.
+    double own = 0.0;
+    if (d1)
+    {
+      vtkNew<vtkIdList> ids;
+      dirty->GetCellPoints(at, ids);
+      for (int k = 0; k < 3; ++k)
+      {
+        const vtkIdType i = ids->GetId(k), j = ids->GetId((k + 1) % 3);
+        double p[3], q[3], a[3], b[3], x[3], y[3];
+        middle0->GetPoint(i, p);
+        middle0->GetPoint(j, q);
+        middle1->GetPoint(i, a);
+        middle1->GetPoint(j, b);
+        dirty->GetPoint(i, x);
+        dirty->GetPoint(j, y);
+        const double target = 0.5 * std::sqrt(vtkMath::Distance2BetweenPoints(p, q)) +
+          0.5 * std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
+        const double dev = std::abs(std::sqrt(vtkMath::Distance2BetweenPoints(x, y)) - target);
+        own = std::max(own, target > 0.0 ? dev / target : dev);
+      }
+      test::Check(std::abs(d1->GetTuple1(at) - own) <= 1e-12 * (1.0 + own),
+        "degenerate triangle in the middle: its own deviation " + std::to_string(d1->GetTuple1(at)) +
+          ", expected " + std::to_string(own));
+    }
+  }
 
   // Identical poses: the morph is constant.
   for (double t : { 0.3, 0.8 })

@@ -187,7 +187,7 @@ int main()
 
   // A root that is not a joint: out of range, also beyond what an int holds.
   ExpectRefused("RootPoint out of range", s0, s1, "RootPoint 30 is outside the skeleton's joints 0..29", 30);
-  ExpectRefused("RootPoint far out of range", s0, s1, "is outside the skeleton's joints 0..29",
+  ExpectRefused("RootPoint far out of range", s0, s1, "RootPoint 4294967296 is outside the skeleton's joints 0..29",
     vtkIdType(1) << 32);
   // A root on a joint of no bone: a joint added without a line.
   vtkNew<vtkPolyData> lone0, lone1;

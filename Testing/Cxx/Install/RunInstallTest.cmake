@@ -21,6 +21,7 @@ foreach (installed
 endforeach ()
 # The main build's generator: a machine may have Ninja and no make.
 run("${CMAKE_COMMAND}" -S "${SOURCE_DIR}" -B "${WORK_DIR}/build" -G "${GENERATOR}"
+  "-DCMAKE_MAKE_PROGRAM=${MAKE_PROGRAM}"
   "-DIsometricMorph_DIR=${prefix}/lib/cmake/IsometricMorph" "-DVTK_DIR=${VTK_DIR}")
 run("${CMAKE_COMMAND}" --build "${WORK_DIR}/build")
 run("${WORK_DIR}/build/MorphUser" "${DATA_DIR}/horse-gallop-0001.ply" "${DATA_DIR}/horse-gallop-0020.ply")
