@@ -39,6 +39,34 @@ vtkSmartPointer<vtkPolyData> Morph(vtkPolyData* a, vtkPolyData* b, double t)
   return Copy(morph->GetOutput());
 }
 
+// A copy of a triangle mesh with a copy of point 0 and a zero-area triangle
+// on it (point 0, the second point of triangle 0, the copy) as cell `at`.
+vtkSmartPointer<vtkPolyData> WithDegenerateTriangle(vtkPolyData* mesh, vtkIdType at)
+{
+  auto pd = Copy(mesh);
+  double p[3];
+  pd->GetPoint(0, p);
+  const vtkIdType dup = pd->GetPoints()->InsertNextPoint(p);
+  vtkNew<vtkIdList> ids;
+  pd->GetCellPoints(0, ids);
+  const vtkIdType degenerate[3] = { 0, ids->GetId(1), dup };
+  vtkNew<vtkCellArray> polys;
+  for (vtkIdType c = 0; c <= mesh->GetNumberOfCells(); ++c)
+  {
+    if (c == at)
+    {
+      polys->InsertNextCell(3, degenerate);
+    }
+    if (c < mesh->GetNumberOfCells())
+    {
+      mesh->GetCellPoints(c, ids);
+      polys->InsertNextCell(ids);
+    }
+  }
+  pd->SetPolys(polys);
+  return pd;
+}
+
 bool Finite(vtkPolyData* pd)
 {
   for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
@@ -178,22 +206,13 @@ int main()
 
   // Degenerate triangles and duplicate points: a copy of point 0 and a
   // zero-area triangle on it, and a duplicate of triangle 5.
-  auto dirty0 = Copy(hand0), dirty1 = Copy(hand1);
+  auto dirty0 = WithDegenerateTriangle(hand0, hand0->GetNumberOfCells());
+  auto dirty1 = WithDegenerateTriangle(hand1, hand1->GetNumberOfCells());
   for (vtkPolyData* pd : { dirty0.Get(), dirty1.Get() })
   {
-    double p[3];
-    pd->GetPoint(0, p);
-    const vtkIdType dup = pd->GetPoints()->InsertNextPoint(p);
     vtkNew<vtkIdList> ids;
-    pd->GetCellPoints(0, ids);
-    const vtkIdType degenerate[3] = { 0, ids->GetId(1), dup };
     pd->GetCellPoints(5, ids);
-    const vtkIdType again[3] = { ids->GetId(0), ids->GetId(1), ids->GetId(2) };
-    vtkNew<vtkCellArray> polys;
-    polys->DeepCopy(pd->GetPolys());
-    polys->InsertNextCell(3, degenerate);
-    polys->InsertNextCell(3, again);
-    pd->SetPolys(polys);
+    pd->GetPolys()->InsertNextCell(ids);
   }
   auto dirtyMid = Morph(dirty0, dirty1, 0.5);
   const double dirtyRms =
@@ -209,27 +228,7 @@ int main()
   // is measured against the blend of its own edge lengths.
   {
     const vtkIdType at = 5;
-    auto middle0 = Copy(hand0), middle1 = Copy(hand1);
-    for (vtkPolyData* pd : { middle0.Get(), middle1.Get() })
-    {
-      double p[3];
-      pd->GetPoint(0, p);
-      const vtkIdType dup = pd->GetPoints()->InsertNextPoint(p);
-      vtkNew<vtkIdList> ids;
-      pd->GetCellPoints(0, ids);
-      const vtkIdType degenerate[3] = { 0, ids->GetId(1), dup };
-      vtkNew<vtkCellArray> polys;
-      for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
-      {
-        if (c == at)
-        {
-          polys->InsertNextCell(3, degenerate);
-        }
-        pd->GetCellPoints(c, ids);
-        polys->InsertNextCell(ids);
-      }
-      pd->SetPolys(polys);
-    }
+    auto middle0 = WithDegenerateTriangle(hand0, at), middle1 = WithDegenerateTriangle(hand1, at);
     auto deviations = [](vtkPolyData* a, vtkPolyData* b) {
       vtkNew<vtkIsometricMorph> morph;
       morph->SetMethodToLinear();
