@@ -223,8 +223,11 @@ int main(int argc, char* argv[])
     return 2;
   }
 
+  // The first update sets the morph up and computes one frame; the setup is
+  // that time less a frame's (the median of the frames below).
+  const auto firstUpdate = Clock::now();
   morph->UpdateTimeStep(0.5);
-  const double setup = Field(morph->GetOutput(), "SetupTime");
+  const double setupAndFrame = Seconds(firstUpdate);
   std::vector<double> times;
   for (int k = 0; k < frames; ++k)
   {
@@ -234,6 +237,7 @@ int main(int argc, char* argv[])
     timeNormals();
   }
   const double frame = Median(times);
+  const double setup = std::max(0.0, setupAndFrame - frame);
   const double normalsPass = Median(normalsTimes);
   if (timingOnly)
   {

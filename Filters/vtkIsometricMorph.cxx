@@ -2,7 +2,6 @@
 #include "vtkIsometricMorph.h"
 
 #include "IsometricMorphCore.h"
-#include "SkeletonShapeSpace.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -17,7 +16,6 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <sstream>
 #include <vector>
@@ -42,20 +40,8 @@ imorph::Points ToPoints(vtkPoints* points)
   return x;
 }
 
-// What a pose is made of: triangles (a surface) or line segments (a skeleton).
-struct PoseCells
-{
-  bool Skeleton = false;
-  imorph::Triangles Triangles;
-  std::vector<imorph::Bone> Bones;
-  /// Skeleton: for each line cell, its first bone and bone count (polylines hold several).
-  std::vector<std::pair<int, int>> LineBones;
-  /// Skeleton: the cell id of the first line (vtkPolyData numbers vertex cells first).
-  vtkIdType FirstLineCell = 0;
-};
-
 // The cells of a pose, or false with an error text naming the first offending cell.
-bool ExtractCells(vtkPolyData* pd, int port, PoseCells& cells, std::string& error)
+bool ExtractCells(vtkPolyData* pd, int port, imorph::MorphCells& cells, std::string& error)
 {
   std::ostringstream msg;
   const vtkIdType nl = pd->GetNumberOfLines(), np = pd->GetNumberOfPolys();
@@ -79,20 +65,20 @@ bool ExtractCells(vtkPolyData* pd, int port, PoseCells& cells, std::string& erro
   if (nl > 0)
   {
     // A skeleton: every segment of every line or polyline is a bone. Vertex
-    // cells, if any, only mark joints and pass through.
-    cells.Skeleton = true;
-    cells.FirstLineCell = pd->GetNumberOfVerts();
+    // cells, if any, only mark joints and pass through; vtkPolyData numbers
+    // them first.
+    cells.CellBones.assign(pd->GetNumberOfVerts(), { 0, 0 });
     vtkCellArray* lines = pd->GetLines();
     for (lines->InitTraversal(); lines->GetNextCell(npts, ids); ++c)
     {
       if (npts < 2)
       {
-        msg << PortName(port) << " line cell " << cells.FirstLineCell + c << " has " << npts
+        msg << PortName(port) << " line cell " << pd->GetNumberOfVerts() + c << " has " << npts
             << " point; a bone needs two";
         error = msg.str();
         return false;
       }
-      cells.LineBones.emplace_back(static_cast<int>(cells.Bones.size()), static_cast<int>(npts - 1));
+      cells.CellBones.emplace_back(static_cast<int>(cells.Bones.size()), static_cast<int>(npts - 1));
       for (vtkIdType k = 0; k + 1 < npts; ++k)
       {
         cells.Bones.push_back({ static_cast<int>(ids[k]), static_cast<int>(ids[k + 1]) });
@@ -108,7 +94,7 @@ bool ExtractCells(vtkPolyData* pd, int port, PoseCells& cells, std::string& erro
     return false;
   }
   vtkCellArray* polys = pd->GetPolys();
-  cells.Triangles.reserve(polys->GetNumberOfCells());
+  cells.Faces.reserve(polys->GetNumberOfCells());
   for (polys->InitTraversal(); polys->GetNextCell(npts, ids); ++c)
   {
     if (npts != 3)
@@ -118,10 +104,9 @@ bool ExtractCells(vtkPolyData* pd, int port, PoseCells& cells, std::string& erro
       error = msg.str();
       return false;
     }
-    cells.Triangles.push_back(
-      { static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]) });
+    cells.Faces.push_back({ static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]) });
   }
-  if (cells.Triangles.empty())
+  if (cells.Faces.empty())
   {
     error = std::string(PortName(port)) + " has no triangles and no lines";
     return false;
@@ -130,19 +115,20 @@ bool ExtractCells(vtkPolyData* pd, int port, PoseCells& cells, std::string& erro
 }
 
 // Both poses must be one mesh: same kind, same cells in the same order.
-bool SameCells(const PoseCells& a, const PoseCells& b, std::string& error)
+bool SameCells(const imorph::MorphCells& a, const imorph::MorphCells& b, std::string& error)
 {
   std::ostringstream msg;
-  if (a.Skeleton != b.Skeleton)
+  const bool skeleton = a.IsSkeleton();
+  if (skeleton != b.IsSkeleton())
   {
-    msg << PortName(0) << " is a " << (a.Skeleton ? "skeleton" : "triangle mesh") << " but "
-        << PortName(1) << " is a " << (b.Skeleton ? "skeleton" : "triangle mesh");
+    msg << PortName(0) << " is a " << (skeleton ? "skeleton" : "triangle mesh") << " but " << PortName(1)
+        << " is a " << (b.IsSkeleton() ? "skeleton" : "triangle mesh");
     error = msg.str();
     return false;
   }
-  const char* what = a.Skeleton ? "bone" : "triangle";
-  const size_t na = a.Skeleton ? a.Bones.size() : a.Triangles.size();
-  const size_t nb = b.Skeleton ? b.Bones.size() : b.Triangles.size();
+  const char* what = skeleton ? "bone" : "triangle";
+  const size_t na = skeleton ? a.Bones.size() : a.Faces.size();
+  const size_t nb = skeleton ? b.Bones.size() : b.Faces.size();
   if (na != nb)
   {
     msg << PortName(0) << " has " << na << " " << what << "s but " << PortName(1) << " has " << nb
@@ -152,9 +138,9 @@ bool SameCells(const PoseCells& a, const PoseCells& b, std::string& error)
   }
   for (size_t c = 0; c < na; ++c)
   {
-    const int* x = a.Skeleton ? a.Bones[c].data() : a.Triangles[c].data();
-    const int* y = b.Skeleton ? b.Bones[c].data() : b.Triangles[c].data();
-    const int k = a.Skeleton ? 2 : 3;
+    const int* x = skeleton ? a.Bones[c].data() : a.Faces[c].data();
+    const int* y = skeleton ? b.Bones[c].data() : b.Faces[c].data();
+    const int k = skeleton ? 2 : 3;
     if (!std::equal(x, x + k, y))
     {
       msg << what << " " << c << " differs: (";
@@ -176,15 +162,6 @@ bool SameCells(const PoseCells& a, const PoseCells& b, std::string& error)
   return true;
 }
 
-bool SameOptions(const imorph::MorphOptions& a, const imorph::MorphOptions& b)
-{
-  return a.Align == b.Align && a.MorphMethod == b.MorphMethod &&
-    a.MorphReconstruction == b.MorphReconstruction && a.Weights == b.Weights &&
-    a.CandidateBudget == b.CandidateBudget && a.Weighting == b.Weighting &&
-    a.Refinement.Iterations == b.Refinement.Iterations &&
-    a.Refinement.NormalWeight == b.Refinement.NormalWeight;
-}
-
 void AddScalarField(vtkFieldData* fd, const char* name, double value)
 {
   vtkNew<vtkDoubleArray> a;
@@ -192,22 +169,41 @@ void AddScalarField(vtkFieldData* fd, const char* name, double value)
   a->InsertNextValue(value);
   fd->AddArray(a);
 }
+
+// The filter's setting constants are the core's enumerators, by value.
+static_assert(vtkIsometricMorph::SHAPE_SPACE == static_cast<int>(imorph::Method::ShapeSpace) &&
+    vtkIsometricMorph::LINEAR == static_cast<int>(imorph::Method::Linear) &&
+    vtkIsometricMorph::DEFORMATION_GRADIENT == static_cast<int>(imorph::Method::DeformationGradient) &&
+    vtkIsometricMorph::REFINED == static_cast<int>(imorph::Method::Refined),
+  "MethodType and imorph::Method differ");
+static_assert(vtkIsometricMorph::LEAST_SQUARES == static_cast<int>(imorph::Reconstruction::LeastSquares) &&
+    vtkIsometricMorph::PAPER == static_cast<int>(imorph::Reconstruction::Paper),
+  "ReconstructionType and imorph::Reconstruction differ");
+static_assert(vtkIsometricMorph::UNIFORM_WEIGHTS == static_cast<int>(imorph::StitchWeights::Uniform) &&
+    vtkIsometricMorph::AREA_WEIGHTS == static_cast<int>(imorph::StitchWeights::Area) &&
+    vtkIsometricMorph::COTANGENT_WEIGHTS == static_cast<int>(imorph::StitchWeights::Cotangent),
+  "StitchingWeightType and imorph::StitchWeights differ");
+static_assert(vtkIsometricMorph::DIHEDRAL_CHANGE == static_cast<int>(imorph::DualTree::ArcWeights::DihedralChange) &&
+    vtkIsometricMorph::UNIFORM == static_cast<int>(imorph::DualTree::ArcWeights::Uniform),
+  "ArcWeightType and imorph::DualTree::ArcWeights differ");
+
+const char* const MethodNames[] = { "ShapeSpace", "Linear", "DeformationGradient", "Refined" };
+const char* const ReconstructionNames[] = { "LeastSquares", "Paper" };
+const char* const StitchingWeightNames[] = { "Uniform", "Area", "Cotangent" };
+const char* const ArcWeightNames[] = { "DihedralChange", "Uniform" };
+const char* const PrecisionNames[] = { "Single", "Double", "Default" };
 }
 
 // What survives between updates: the core, set up for the inputs it saw.
 struct vtkIsometricMorph::Internals
 {
   imorph::IsometricMorphCore Core;
-  imorph::SkeletonMorph Skeleton;
-  PoseCells Cells;
   bool Ready = false;
   imorph::MorphOptions Options;
-  int RootPoint = -1;
   vtkMTimeType SourceTime = 0;
   vtkMTimeType TargetTime = 0;
   vtkPolyData* Source = nullptr; // identity only, never dereferenced
   vtkPolyData* Target = nullptr;
-  double SetupSeconds = 0.0; // wall time of the last setup, reported as field data
 };
 
 //------------------------------------------------------------------------------
@@ -278,6 +274,97 @@ int vtkIsometricMorph::RequestUpdateExtent(vtkInformation* vtkNotUsed(request),
   return 1;
 }
 
+namespace
+{
+// The morph's settings as the core takes them; the filter's setting
+// constants are the core's enumerators (checked above).
+imorph::MorphOptions OptionsOf(vtkIsometricMorph* filter)
+{
+  imorph::MorphOptions options;
+  options.Align = filter->GetAlignment();
+  options.MorphMethod = static_cast<imorph::Method>(filter->GetMethod());
+  options.MorphReconstruction = static_cast<imorph::Reconstruction>(filter->GetReconstruction());
+  options.Weights = static_cast<imorph::DualTree::ArcWeights>(filter->GetArcWeights());
+  options.Weighting = static_cast<imorph::StitchWeights>(filter->GetStitchingWeights());
+  options.CandidateBudget = static_cast<size_t>(filter->GetCandidateBudget());
+  options.Refinement.Iterations = filter->GetRefinementIterations();
+  options.Refinement.NormalWeight = filter->GetNormalWeight();
+  options.RootPoint = static_cast<long long>(filter->GetRootPoint());
+  return options;
+}
+
+// The two poses' cells, checked to be one mesh (as many points, the same
+// cells); InputError naming the ports otherwise.
+imorph::MorphCells PoseCells(vtkPolyData* source, vtkPolyData* target)
+{
+  if (source->GetNumberOfPoints() != target->GetNumberOfPoints())
+  {
+    std::ostringstream msg;
+    msg << PortName(0) << " has " << source->GetNumberOfPoints() << " points but " << PortName(1) << " has "
+        << target->GetNumberOfPoints() << "; both must be poses of the same mesh";
+    throw imorph::InputError(msg.str());
+  }
+  imorph::MorphCells cells, targetCells;
+  std::string error;
+  if (!ExtractCells(source, 0, cells, error) || !ExtractCells(target, 1, targetCells, error) ||
+    !SameCells(cells, targetCells, error))
+  {
+    throw imorph::InputError(error);
+  }
+  return cells;
+}
+
+// The output: the source with the frame's points, its deviation and spread
+// arrays, and its statistics as field data.
+void WriteFrame(vtkPolyData* source, const imorph::MorphFrame& frame, double t, int precision,
+  vtkPolyData* output)
+{
+  output->ShallowCopy(source);
+  vtkNew<vtkPoints> points;
+  points->SetDataType(precision == vtkAlgorithm::DEFAULT_PRECISION ? source->GetPoints()->GetDataType()
+      : precision == vtkAlgorithm::SINGLE_PRECISION                ? VTK_FLOAT
+                                                                   : VTK_DOUBLE);
+  const vtkIdType n = frame.Positions.cols();
+  points->SetNumberOfPoints(n);
+  // Eigen's 3 x n column-major matrix is VTK's interleaved xyz layout.
+  if (auto* d = vtkDoubleArray::SafeDownCast(points->GetData()))
+  {
+    std::copy(frame.Positions.data(), frame.Positions.data() + 3 * n, d->GetPointer(0));
+  }
+  else
+  {
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      points->SetPoint(i, frame.Positions.col(i).data());
+    }
+  }
+  output->SetPoints(points);
+  // Normals of the source pose are wrong for S(t): drop them.
+  output->GetPointData()->SetNormals(nullptr);
+  output->GetCellData()->SetNormals(nullptr);
+
+  auto addArray = [](vtkDataSetAttributes* to, const char* name, const Eigen::VectorXd& values) {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name);
+    a->SetNumberOfValues(values.size());
+    std::copy(values.data(), values.data() + values.size(), a->GetPointer(0));
+    to->AddArray(a);
+  };
+  addArray(output->GetCellData(), "EdgeLengthDeviation", frame.CellLengthDeviation);
+  addArray(output->GetPointData(), "ReconstructionSpread", frame.PointSpread);
+
+  vtkNew<vtkFieldData> fd;
+  fd->ShallowCopy(source->GetFieldData());
+  AddScalarField(fd, "MorphTime", t);
+  for (const auto& [name, value] : frame.Statistics)
+  {
+    AddScalarField(fd, name.c_str(), value);
+  }
+  output->SetFieldData(fd);
+  output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), t);
+}
+}
+
 //------------------------------------------------------------------------------
 int vtkIsometricMorph::RequestData(vtkInformation* vtkNotUsed(request),
   vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -304,179 +391,44 @@ int vtkIsometricMorph::RequestData(vtkInformation* vtkNotUsed(request),
       return 1;
     }
   }
-
-  double t = this->MorphTime;
-  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
-  {
-    t = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
-  }
+  const double t = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())
+    ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())
+    : this->MorphTime;
   if (!std::isfinite(t))
   {
     vtkErrorMacro(<< "the requested time " << t << " is not finite; the morph parameter must be a"
                   << " number in [0, 1]");
     return 1;
   }
-  // No extrapolation: outside [0, 1] the morph holds its end poses.
-  t = std::min(1.0, std::max(0.0, t));
-
-  // Rebuild the per-input state only when an input or a setup setting changed.
-  imorph::MorphOptions options;
-  options.Align = this->Alignment;
-  options.MorphMethod = this->Method == LINEAR ? imorph::Method::Linear
-    : this->Method == DEFORMATION_GRADIENT    ? imorph::Method::DeformationGradient
-    : this->Method == REFINED                 ? imorph::Method::Refined
-                                              : imorph::Method::ShapeSpace;
-  options.Refinement.Iterations = this->RefinementIterations;
-  options.Refinement.NormalWeight = this->NormalWeight;
-  options.Weighting = this->StitchingWeights == UNIFORM_WEIGHTS ? imorph::StitchWeights::Uniform
-    : this->StitchingWeights == AREA_WEIGHTS                    ? imorph::StitchWeights::Area
-                                                                : imorph::StitchWeights::Cotangent;
-  options.MorphReconstruction = this->Reconstruction == PAPER ? imorph::Reconstruction::Paper
-                                                              : imorph::Reconstruction::LeastSquares;
-  options.Weights = this->ArcWeights == UNIFORM ? imorph::DualTree::ArcWeights::Uniform
-                                                : imorph::DualTree::ArcWeights::DihedralChange;
-  options.CandidateBudget = static_cast<size_t>(this->CandidateBudget);
 
   auto progress = [this](double value) {
     this->UpdateProgress(value);
     return !this->GetAbortExecute();
   };
   Internals& in = *this->Internal;
+  const imorph::MorphOptions options = OptionsOf(this);
+  // Rebuild the morph only when an input or a setting that shapes it changed.
   const bool stale = !in.Ready || in.Source != source || in.Target != target ||
-    in.SourceTime != source->GetMTime() || in.TargetTime != target->GetMTime() ||
-    !SameOptions(in.Options, options) || in.RootPoint != this->RootPoint;
+    in.SourceTime != source->GetMTime() || in.TargetTime != target->GetMTime() || in.Options != options;
   try
   {
     if (stale)
     {
       in.Ready = false;
-      const auto setupStart = std::chrono::steady_clock::now();
-      if (source->GetNumberOfPoints() != target->GetNumberOfPoints())
-      {
-        vtkErrorMacro(<< PortName(0) << " has " << source->GetNumberOfPoints() << " points but "
-                      << PortName(1) << " has " << target->GetNumberOfPoints()
-                      << "; both must be poses of the same mesh");
-        return 1;
-      }
-      PoseCells cells, targetCells;
-      std::string error;
-      if (!ExtractCells(source, 0, cells, error) || !ExtractCells(target, 1, targetCells, error) ||
-        !SameCells(cells, targetCells, error))
-      {
-        vtkErrorMacro(<< error);
-        return 1;
-      }
-      if (cells.Skeleton)
-      {
-        in.Skeleton.Setup(ToPoints(source->GetPoints()), ToPoints(target->GetPoints()), cells.Bones,
-          options.Align,
-          static_cast<long long>(this->RootPoint));
-      }
-      else
-      {
-        in.Core.Setup(ToPoints(source->GetPoints()), ToPoints(target->GetPoints()), cells.Triangles,
-          options, [&](double v) { return progress(0.5 * v); });
-      }
-      in.Cells = std::move(cells);
+      in.Core.Setup(ToPoints(source->GetPoints()), ToPoints(target->GetPoints()), PoseCells(source, target),
+        options, [&](double v) { return progress(0.5 * v); });
       in.Options = options;
-      in.RootPoint = this->RootPoint;
       in.Source = source;
       in.Target = target;
       in.SourceTime = source->GetMTime();
       in.TargetTime = target->GetMTime();
-      in.SetupSeconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - setupStart).count();
       in.Ready = true;
     }
-
-    imorph::MorphFrame frame;
-    if (in.Cells.Skeleton)
-    {
-      // Skeletons are exact in shape space, whatever surface method is set;
-      // only the Linear baseline blends.
-      frame.Positions = options.MorphMethod != imorph::Method::Linear
-        ? in.Skeleton.Evaluate(t)
-        : imorph::Points((1.0 - t) * in.Skeleton.Source() + t * in.Skeleton.AlignedTarget());
-      frame.PointSpread.setZero(frame.Positions.cols());
-      // Per line cell, the largest relative deviation of its bones' lengths;
-      // 0 for the vertex cells, which come first.
-      const vtkIdType first = in.Cells.FirstLineCell;
-      frame.CellLengthDeviation.setZero(first + static_cast<Eigen::Index>(in.Cells.LineBones.size()));
-      for (size_t c = 0; c < in.Cells.LineBones.size(); ++c)
-      {
-        for (int b = in.Cells.LineBones[c].first;
-             b < in.Cells.LineBones[c].first + in.Cells.LineBones[c].second; ++b)
-        {
-          const double target = in.Skeleton.InterpolatedLength(b, t);
-          const auto& bone = in.Cells.Bones[b];
-          const double l = (frame.Positions.col(bone[1]) - frame.Positions.col(bone[0])).norm();
-          const double dev = target > 0.0 ? std::abs(l - target) / target : std::abs(l - target);
-          frame.CellLengthDeviation[first + c] = std::max(frame.CellLengthDeviation[first + c], dev);
-        }
-      }
-      this->UpdateProgress(1.0);
-    }
-    else
-    {
-      frame = in.Core.Evaluate(t, [&](double v) { return progress(stale ? 0.5 + 0.5 * v : v); });
-    }
-
-    output->ShallowCopy(source);
-    vtkNew<vtkPoints> points;
-    if (this->OutputPointsPrecision == DEFAULT_PRECISION)
-    {
-      points->SetDataType(source->GetPoints()->GetDataType());
-    }
-    else
-    {
-      points->SetDataType(this->OutputPointsPrecision == SINGLE_PRECISION ? VTK_FLOAT : VTK_DOUBLE);
-    }
-    const vtkIdType n = frame.Positions.cols();
-    points->SetNumberOfPoints(n);
-    // Eigen's 3 x n column-major matrix is VTK's interleaved xyz layout.
-    if (auto* d = vtkDoubleArray::SafeDownCast(points->GetData()))
-    {
-      std::copy(frame.Positions.data(), frame.Positions.data() + 3 * n, d->GetPointer(0));
-    }
-    else
-    {
-      for (vtkIdType i = 0; i < n; ++i)
-      {
-        points->SetPoint(i, frame.Positions.col(i).data());
-      }
-    }
-    output->SetPoints(points);
-    // Normals of the source pose are wrong for S(t): drop them.
-    output->GetPointData()->SetNormals(nullptr);
-    output->GetCellData()->SetNormals(nullptr);
-
-    vtkNew<vtkDoubleArray> deviation;
-    deviation->SetName("EdgeLengthDeviation");
-    deviation->SetNumberOfValues(frame.CellLengthDeviation.size());
-    std::copy(frame.CellLengthDeviation.data(),
-      frame.CellLengthDeviation.data() + frame.CellLengthDeviation.size(), deviation->GetPointer(0));
-    output->GetCellData()->AddArray(deviation);
-    vtkNew<vtkDoubleArray> spread;
-    spread->SetName("ReconstructionSpread");
-    spread->SetNumberOfValues(frame.PointSpread.size());
-    std::copy(frame.PointSpread.data(), frame.PointSpread.data() + frame.PointSpread.size(),
-      spread->GetPointer(0));
-    output->GetPointData()->AddArray(spread);
-
-    vtkNew<vtkFieldData> fd;
-    fd->ShallowCopy(source->GetFieldData());
-    AddScalarField(fd, "MorphTime", t);
-    if (!in.Cells.Skeleton && options.MorphMethod == imorph::Method::ShapeSpace &&
-      options.MorphReconstruction == imorph::Reconstruction::Paper)
-    {
-      AddScalarField(fd, "MaxCandidatesPerPoint", frame.Candidates.MaxCandidatesPerPoint);
-      AddScalarField(fd, "TotalCandidates", frame.Candidates.TotalCandidates);
-      AddScalarField(fd, "StoredCandidates", frame.Candidates.StoredRepresentatives);
-    }
-    AddScalarField(fd, "ClampedPlacements", frame.ClampedPlacements);
-    AddScalarField(fd, "SetupTime", in.SetupSeconds);
-    output->SetFieldData(fd);
-    output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), t);
+    // No extrapolation: outside [0, 1] the morph holds its end poses.
+    const double clamped = std::min(1.0, std::max(0.0, t));
+    const imorph::MorphFrame frame =
+      in.Core.Evaluate(clamped, [&](double v) { return progress(stale ? 0.5 + 0.5 * v : v); });
+    WriteFrame(source, frame, clamped, this->OutputPointsPrecision, output);
   }
   catch (const imorph::InputError& e)
   {
@@ -499,23 +451,19 @@ int vtkIsometricMorph::RequestData(vtkInformation* vtkNotUsed(request),
 void vtkIsometricMorph::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  auto name = [](const char* const* names, int count, int value) {
+    return value >= 0 && value < count ? names[value] : "?";
+  };
   os << indent << "MorphTime: " << this->MorphTime << "\n";
   os << indent << "NumberOfTimeSteps: " << this->NumberOfTimeSteps << "\n";
   os << indent << "Alignment: " << (this->Alignment ? "On" : "Off") << "\n";
-  os << indent << "Method: "
-     << (this->Method == LINEAR ? "Linear"
-           : this->Method == DEFORMATION_GRADIENT ? "DeformationGradient"
-           : this->Method == REFINED              ? "Refined"
-                                                  : "ShapeSpace")
-     << "\n";
+  os << indent << "Method: " << name(MethodNames, 4, this->Method) << "\n";
   os << indent << "RefinementIterations: " << this->RefinementIterations << "\n";
   os << indent << "NormalWeight: " << this->NormalWeight << "\n";
-  os << indent << "StitchingWeights: " << this->StitchingWeights << "\n";
-  os << indent << "Reconstruction: " << (this->Reconstruction == PAPER ? "Paper" : "LeastSquares")
-     << "\n";
-  os << indent << "ArcWeights: " << (this->ArcWeights == UNIFORM ? "Uniform" : "DihedralChange")
-     << "\n";
+  os << indent << "StitchingWeights: " << name(StitchingWeightNames, 3, this->StitchingWeights) << "\n";
+  os << indent << "Reconstruction: " << name(ReconstructionNames, 2, this->Reconstruction) << "\n";
+  os << indent << "ArcWeights: " << name(ArcWeightNames, 2, this->ArcWeights) << "\n";
   os << indent << "CandidateBudget: " << this->CandidateBudget << "\n";
   os << indent << "RootPoint: " << this->RootPoint << "\n";
-  os << indent << "OutputPointsPrecision: " << this->OutputPointsPrecision << "\n";
+  os << indent << "OutputPointsPrecision: " << name(PrecisionNames, 3, this->OutputPointsPrecision) << "\n";
 }

@@ -4,17 +4,24 @@
 add_library(IsometricMorphCore OBJECT
   CandidateSet.cxx
   DeformationGradient.cxx
+  DeformationGradientMethod.cxx
   DualTree.cxx
   IsometricMorphCore.cxx
   IsometricRefinement.cxx
-  LeastSquaresReconstruction.cxx
   MeshTopology.cxx
+  MorphMethod.cxx
   MorphMetrics.cxx
+  PaperMethod.cxx
   PaperReconstruction.cxx
+  PoseGeometry.cxx
+  RefinedMethod.cxx
   RigidAlignment.cxx
   ShapeSpaceEncoding.cxx
+  ShapeSpaceMethod.cxx
+  SkeletonMethod.cxx
   SkeletonShapeSpace.cxx
   Slerp.cxx
+  SparseLeastSquares.cxx
   TreePlacement.cxx)
 target_include_directories(IsometricMorphCore PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")

@@ -34,45 +34,6 @@ bool EdgeFrame(const Points& x, const Triangle& c, Eigen::Matrix3d& frame)
 
 }
 
-std::vector<double> StitchingWeights(const MeshTopology& topo, const Points& x0, StitchWeights kind)
-{
-  const size_t m = topo.Cells.size();
-  std::vector<double> w(3 * m, 1.0);
-  if (kind == StitchWeights::Uniform)
-  {
-    return w;
-  }
-  for (size_t g = 0; g < m; ++g)
-  {
-    const Triangle& c = topo.Cells[g];
-    const double area = 0.5 * (x0.col(c[1]) - x0.col(c[0])).cross(x0.col(c[2]) - x0.col(c[0])).norm();
-    for (int k = 0; k < 3; ++k)
-    {
-      if (kind == StitchWeights::Area)
-      {
-        w[3 * g + k] = area;
-      }
-      else
-      {
-        // Edge k joins points k and k + 1; the angle opposite is at k + 2.
-        const Vec3 a = x0.col(c[k]) - x0.col(c[(k + 2) % 3]);
-        const Vec3 b = x0.col(c[(k + 1) % 3]) - x0.col(c[(k + 2) % 3]);
-        const double s = a.cross(b).norm();
-        w[3 * g + k] = s > 0.0 ? 0.5 * a.dot(b) / s : 0.0;
-      }
-    }
-  }
-  // Normalise to a mean weight of 1, and keep every weight positive so the
-  // system stays positive definite (obtuse angles give negative cotangents).
-  const double mean = std::accumulate(w.begin(), w.end(), 0.0) / std::max<size_t>(1, w.size());
-  const double scale = mean > 0.0 ? 1.0 / mean : 1.0;
-  for (double& v : w)
-  {
-    v = std::max(v * scale, 1e-3);
-  }
-  return w;
-}
-
 void DeformationGradientMorph::Setup(
   const MeshTopology& topo, const Points& x0, const Points& x1, StitchWeights weights, bool unwrap)
 {

@@ -8,22 +8,12 @@
 #ifndef imorph_DeformationGradient_h
 #define imorph_DeformationGradient_h
 
-#include "LeastSquaresReconstruction.h"
+#include "SparseLeastSquares.h"
 
 #include <memory>
 
 namespace imorph
 {
-enum class StitchWeights
-{
-  Uniform,  ///< every triangle edge alike
-  Area,     ///< each triangle's edges weighted by its area in S0
-  Cotangent ///< the Poisson (Dirichlet) energy: cotangent of the opposite angle in S0
-};
-
-/// Per-(triangle, edge) weights for the least-squares stitching, 3 per triangle.
-std::vector<double> StitchingWeights(const MeshTopology& topo, const Points& x0, StitchWeights kind);
-
 class DeformationGradientMorph
 {
 public:

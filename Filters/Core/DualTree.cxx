@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "DualTree.h"
 
-#include "ShapeSpaceEncoding.h"
+#include "PoseGeometry.h"
 
 #include <boost/pending/disjoint_sets.hpp>
 
@@ -13,23 +13,6 @@
 
 namespace imorph
 {
-Eigen::VectorXd SignedDihedralAngles(const MeshTopology& topo, const Points& x)
-{
-  const Points n = TriangleNormals(topo, x);
-  Eigen::VectorXd angle(topo.Arcs.size());
-  for (size_t a = 0; a < topo.Arcs.size(); ++a)
-  {
-    const DualArc& arc = topo.Arcs[a];
-    const auto& e = topo.Edges[arc.Edge];
-    const Vec3 u = x.col(e[1]) - x.col(e[0]);
-    const Vec3 na = n.col(arc.TriangleA);
-    const Vec3 nb = n.col(arc.TriangleB);
-    const double len = u.norm();
-    angle[a] = len > 0.0 ? std::atan2(u.dot(na.cross(nb)) / len, na.dot(nb)) : 0.0;
-  }
-  return angle;
-}
-
 DualTree DualTree::Build(
   const MeshTopology& topo, const Points& x0, const Points& x1, ArcWeights weights)
 {

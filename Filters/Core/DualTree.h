@@ -12,11 +12,6 @@
 
 namespace imorph
 {
-/// Signed dihedral angle across every dual arc of a pose, in (-pi, pi]:
-/// the angle from the first triangle's normal to the second's about the
-/// shared edge, oriented from its lower to its higher point index.
-Eigen::VectorXd SignedDihedralAngles(const MeshTopology& topo, const Points& x);
-
 class DualTree
 {
 public:

@@ -1,7 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "IsometricMorphCore.h"
 
+#include "DeformationGradientMethod.h"
+#include "LinearMethod.h"
+#include "PaperMethod.h"
 #include "ParallelBlocks.h"
+#include "PoseGeometry.h"
+#include "RefinedMethod.h"
+#include "ShapeSpaceMethod.h"
+#include "SkeletonMethod.h"
+#include "SkeletonShapeSpace.h"
 
 #include <algorithm>
 #include <cmath>
@@ -37,87 +45,123 @@ bool IsDegenerate(const Triangle& t, const Points& x)
   return !((b - a).cross(c - a).norm() > minimumSine * longest2);
 }
 
-void Report(const ProgressCallback& progress, double value)
+// Relative deviation of a length l from its wanted length, absolute where that is 0.
+double Deviation(double l, double wanted)
 {
-  if (progress && !progress(value))
-  {
-    throw Aborted();
-  }
+  const double dev = std::abs(l - wanted);
+  return wanted > 0.0 ? dev / wanted : dev;
 }
+}
+
+std::unique_ptr<MorphMethod> MakeMorphMethod(const MorphOptions& options, bool skeleton)
+{
+  if (options.MorphMethod == Method::Linear)
+  {
+    return std::make_unique<LinearMethod>();
+  }
+  if (skeleton)
+  {
+    // Skeletons are exact in their shape space, whatever surface method is set.
+    return std::make_unique<SkeletonMethod>(options.RootPoint);
+  }
+  switch (options.MorphMethod)
+  {
+    case Method::DeformationGradient:
+      return std::make_unique<DeformationGradientMethod>(options.Weighting);
+    case Method::Refined:
+      return std::make_unique<RefinedMethod>(options.Refinement, options.Weights);
+    case Method::ShapeSpace:
+    default:
+      if (options.MorphReconstruction == Reconstruction::Paper)
+      {
+        return std::make_unique<PaperMethod>(options.Weights, options.CandidateBudget);
+      }
+      return std::make_unique<ShapeSpaceMethod>(options.Weights);
+  }
 }
 
 void IsometricMorphCore::Setup(const Points& source, const Points& target, const Triangles& cells,
   const MorphOptions& options, const ProgressCallback& progress)
 {
+  MorphCells surface;
+  surface.Faces = cells;
+  this->Setup(source, target, surface, options, progress);
+}
+
+void IsometricMorphCore::Setup(const Points& source, const Points& target, const MorphCells& cells,
+  const MorphOptions& options, const ProgressCallback& progress)
+{
   this->Ready = false;
-  if (source.cols() != target.cols())
-  {
-    throw InputError("the source pose has " + std::to_string(source.cols()) +
-      " points but the target pose has " + std::to_string(target.cols()) +
-      "; both poses must be the same mesh");
-  }
-  CheckFinite(source, "source pose");
-  CheckFinite(target, "target pose");
-  this->Opts = options;
-  this->Interpolated = ShapeSpacePoint();
-  MeshTopology::CheckCells(static_cast<int>(source.cols()), cells);
-  this->AllCells.clear();
+  this->Method.reset();
+  this->Topo = MeshTopology();
+  this->EveryCellMorphed = true;
   this->KeptCells.clear();
-  Triangles kept;
-  for (size_t g = 0; g < cells.size(); ++g)
+  const bool skeleton = cells.IsSkeleton();
+  if (skeleton)
   {
-    if (!IsDegenerate(cells[g], source) && !IsDegenerate(cells[g], target))
-    {
-      this->KeptCells.push_back(static_cast<int>(g));
-    }
+    CheckSkeleton(source, target, cells.Bones, options.RootPoint);
   }
-  if (this->KeptCells.size() < cells.size())
+  else
   {
-    this->AllCells = cells;
-    kept.reserve(this->KeptCells.size());
-    for (int g : this->KeptCells)
+    if (source.cols() != target.cols())
     {
-      kept.push_back(cells[g]);
+      throw InputError("the source pose has " + std::to_string(source.cols()) +
+        " points but the target pose has " + std::to_string(target.cols()) +
+        "; both poses must be the same mesh");
     }
+    CheckFinite(source, "source pose");
+    CheckFinite(target, "target pose");
+    MeshTopology::CheckCells(static_cast<int>(source.cols()), cells.Faces);
   }
-  this->Topo = MeshTopology::Build(static_cast<int>(source.cols()), this->AllCells.empty() ? cells : kept);
-  Report(progress, 0.1);
+  this->Opts = options;
+  this->Cells = cells;
+  if (!skeleton)
+  {
+    Triangles kept;
+    for (size_t g = 0; g < cells.Faces.size(); ++g)
+    {
+      if (!IsDegenerate(cells.Faces[g], source) && !IsDegenerate(cells.Faces[g], target))
+      {
+        this->KeptCells.push_back(static_cast<int>(g));
+        kept.push_back(cells.Faces[g]);
+      }
+    }
+    this->EveryCellMorphed = this->KeptCells.size() == cells.Faces.size();
+    if (this->EveryCellMorphed)
+    {
+      this->KeptCells.clear();
+    }
+    this->Topo = MeshTopology::Build(static_cast<int>(source.cols()), kept);
+  }
+  ReportProgress(progress, 0.1);
 
   this->X0 = source;
   this->Motion = options.Align ? AlignRigidly(target, source) : RigidMotion();
   this->X1 = this->Motion.Apply(target);
-  Report(progress, 0.2);
-
-  this->Tree_ = DualTree::Build(this->Topo, this->X0, this->X1, options.Weights);
-  Report(progress, 0.4);
-  this->Seg = ShapeSpaceSegment(this->Topo, this->Tree_, this->X0, this->X1);
-  Report(progress, 0.5);
-
-  this->Stitching.reset();
-  this->Anchored = ChooseAnchors(this->Topo, this->Tree_);
-  this->RefineFromShapeSpace = options.MorphMethod == Method::Refined &&
-    this->Tree_.NumberOfTreeArcs() == static_cast<int>(this->Topo.Arcs.size());
-  if ((options.MorphMethod == Method::ShapeSpace &&
-        options.MorphReconstruction == Reconstruction::LeastSquares) ||
-    this->RefineFromShapeSpace)
+  if (skeleton)
   {
-    this->Stitching = std::make_unique<LeastSquaresStitching>(this->Topo, this->Anchored);
+    this->Lengths0.resize(static_cast<Eigen::Index>(cells.Bones.size()));
+    this->Lengths1.resize(this->Lengths0.size());
+    for (size_t b = 0; b < cells.Bones.size(); ++b)
+    {
+      const auto [i, j] = cells.Bones[b];
+      this->Lengths0[b] = (this->X0.col(j) - this->X0.col(i)).norm();
+      this->Lengths1[b] = (this->X1.col(j) - this->X1.col(i)).norm();
+    }
   }
-  // What each reconstruction walks the tree with: the placement plan for the
-  // stitched soup, the third points for the paper's candidates.
-  this->Placement =
-    this->Stitching ? TreePlacementPlan(this->Topo, this->Tree_) : TreePlacementPlan();
-  this->ThirdPoints =
-    options.MorphMethod == Method::ShapeSpace && options.MorphReconstruction == Reconstruction::Paper
-    ? ThirdPointIndices(this->Topo, this->Tree_)
-    : std::vector<int>();
-  this->Paper = PaperReconstruction(options.CandidateBudget);
-  if (options.MorphMethod == Method::DeformationGradient || options.MorphMethod == Method::Refined)
+  else
   {
-    this->Gradient.Setup(this->Topo, this->X0, this->X1,
-      options.MorphMethod == Method::Refined ? options.Refinement.Weights : options.Weighting);
+    this->Lengths0 = EdgeLengths(this->Topo, this->X0);
+    this->Lengths1 = EdgeLengths(this->Topo, this->X1);
   }
-  Report(progress, 1.0);
+  ReportProgress(progress, 0.2);
+
+  this->Method = MakeMorphMethod(options, skeleton);
+  PosePair poses{ this->X0, this->X1 };
+  poses.Topology = skeleton ? nullptr : &this->Topo;
+  poses.Bones = skeleton ? &this->Cells.Bones : nullptr;
+  this->Method->Setup(poses, [&](double v) { return !progress || progress(0.2 + 0.8 * v); });
+  ReportProgress(progress, 1.0);
   this->Ready = true;
 }
 
@@ -128,121 +172,85 @@ MorphFrame IsometricMorphCore::Evaluate(double t, const ProgressCallback& progre
   {
     return frame;
   }
-  const int n = this->Topo.NumberOfPoints;
-  // Points outside every triangle, and every point of the Linear baseline,
+  // Points outside every cell, and every point of the Linear baseline,
   // follow the linear blend of the aligned poses.
   frame.Positions = (1.0 - t) * this->X0 + t * this->X1;
-  frame.PointSpread.setZero(n);
-  // The other methods need only the interpolated lengths (for the deviation
-  // array), not the SLERP of every normal.
-  ShapeSpacePoint& s = this->Interpolated;
-  const bool pull = this->Opts.MorphMethod == Method::Refined && this->Opts.Refinement.NormalWeight > 0.0;
-  if (this->Opts.MorphMethod == Method::ShapeSpace || pull || this->RefineFromShapeSpace)
+  frame.PointSpread.setZero(this->X0.cols());
+  ReportProgress(progress, 0.1);
+  this->Method->Evaluate(t, frame, [&](double v) { return !progress || progress(0.1 + 0.8 * v); });
+  ReportProgress(progress, 0.9);
+  if (this->Cells.IsSkeleton())
   {
-    this->Seg.Interpolate(t, s);
+    this->MeasureSkeleton(t, frame);
   }
   else
   {
-    s.Lengths = (1.0 - t) * this->Seg.Start().Lengths + t * this->Seg.End().Lengths;
+    this->MeasureSurface(t, frame);
   }
-  Report(progress, 0.3);
+  ReportProgress(progress, 1.0);
+  return frame;
+}
 
-  if (this->Opts.MorphMethod == Method::DeformationGradient || this->Opts.MorphMethod == Method::Refined)
-  {
-    if (this->RefineFromShapeSpace)
-    {
-      this->Placement.Place(s, this->Soup);
-      this->Stitching->Stitch(this->Topo, this->Soup, frame.Positions);
-    }
-    else
-    {
-      this->Gradient.Evaluate(this->Topo, t, frame.Positions); // starts from the linear blend
-    }
-    if (this->Opts.MorphMethod == Method::Refined)
-    {
-      Report(progress, 0.5);
-      RefineTowardShapeSpace(this->Topo, this->Gradient, s.Lengths, s.Normals, t,
-        this->Opts.Refinement, frame.Positions);
-    }
-  }
-  else if (this->Opts.MorphMethod == Method::ShapeSpace)
-  {
-    if (this->Opts.MorphReconstruction == Reconstruction::LeastSquares)
-    {
-      this->Placement.Place(s, this->Soup);
-      Report(progress, 0.6);
-      // Anchors sit on their interpolated (linear) positions, already in frame.Positions.
-      this->Stitching->Stitch(this->Topo, this->Soup, frame.Positions);
-      frame.PointSpread = LeastSquaresStitching::CopySpread(this->Topo, this->Soup, frame.Positions);
-      frame.ClampedPlacements = this->Soup.ClampedTriangles;
-    }
-    else
-    {
-      frame.Candidates = this->Paper.Reconstruct(
-        this->Topo, this->Tree_, this->ThirdPoints, s, frame.Positions, frame.PointSpread);
-      frame.ClampedPlacements = frame.Candidates.ClampedPlacements;
-    }
-  }
-  Report(progress, 0.9);
-
-  // Per triangle the largest relative deviation of its edge lengths from the
-  // interpolated ones (each edge measured from its triangle's side: the same
-  // value whichever triangle measures it).
-  const int m = static_cast<int>(this->Topo.Cells.size());
+void IsometricMorphCore::MeasureSurface(double t, MorphFrame& frame) const
+{
+  // Per input triangle the largest relative deviation of its edge lengths
+  // from the interpolated ones (each edge measured from its triangle's side:
+  // the same value whichever triangle measures it).
+  const Eigen::VectorXd lengths = (1.0 - t) * this->Lengths0 + t * this->Lengths1;
+  const Triangles& all = this->Cells.Faces;
+  const int m = static_cast<int>(all.size());
   frame.CellLengthDeviation.resize(m);
+  const bool everyCell = this->EveryCellMorphed;
+  std::vector<int> morphedAs(everyCell ? 0 : m, -1);
+  for (size_t k = 0; k < this->KeptCells.size(); ++k)
+  {
+    morphedAs[this->KeptCells[k]] = static_cast<int>(k);
+  }
+  const Points& x = frame.Positions;
   ForEachBlock(m, 0, [&](int begin, int end) {
     for (int g = begin; g < end; ++g)
     {
-      const Triangle& c = this->Topo.Cells[g];
+      const Triangle& c = all[g];
+      const int h = everyCell ? g : morphedAs[g];
       double worst = 0.0;
       for (int k = 0; k < 3; ++k)
       {
-        const double target = s.Lengths[this->Topo.TriangleEdges[g][k]];
-        const double dev =
-          std::abs((frame.Positions.col(c[(k + 1) % 3]) - frame.Positions.col(c[k])).norm() - target);
-        worst = std::max(worst, target > 0.0 ? dev / target : dev);
+        const int i = c[k], j = c[(k + 1) % 3];
+        // A triangle left out has no edges in the topology: its own lengths.
+        const double wanted = h >= 0 ? lengths[this->Topo.TriangleEdges[h][k]]
+                                     : (1.0 - t) * (this->X0.col(j) - this->X0.col(i)).norm() +
+            t * (this->X1.col(j) - this->X1.col(i)).norm();
+        worst = std::max(worst, Deviation((x.col(j) - x.col(i)).norm(), wanted));
       }
       frame.CellLengthDeviation[g] = worst;
     }
   });
-  if (!this->AllCells.empty())
-  {
-    this->AddDegenerateCells(t, frame);
-  }
-  Report(progress, 1.0);
-  return frame;
 }
 
-void IsometricMorphCore::AddDegenerateCells(double t, MorphFrame& frame) const
+void IsometricMorphCore::MeasureSkeleton(double t, MorphFrame& frame) const
 {
-  // The deviation array has one value per input triangle: the morphed ones'
-  // values in their places, the left-out ones' own, against the blend of
-  // their edge lengths in the two poses.
-  Eigen::VectorXd all(static_cast<Eigen::Index>(this->AllCells.size()));
-  std::vector<bool> morphed(this->AllCells.size(), false);
-  for (size_t k = 0; k < this->KeptCells.size(); ++k)
+  // Per cell the largest relative deviation of its bones' lengths; a cell
+  // without bones (a vertex cell) has none.
+  std::vector<std::pair<int, int>> oneEach;
+  const std::vector<std::pair<int, int>>* cells = &this->Cells.CellBones;
+  if (cells->empty())
   {
-    all[this->KeptCells[k]] = frame.CellLengthDeviation[static_cast<Eigen::Index>(k)];
-    morphed[this->KeptCells[k]] = true;
+    for (size_t b = 0; b < this->Cells.Bones.size(); ++b)
+    {
+      oneEach.emplace_back(static_cast<int>(b), 1);
+    }
+    cells = &oneEach;
   }
-  for (size_t g = 0; g < this->AllCells.size(); ++g)
+  frame.CellLengthDeviation.setZero(static_cast<Eigen::Index>(cells->size()));
+  for (size_t c = 0; c < cells->size(); ++c)
   {
-    if (morphed[g])
+    for (int b = (*cells)[c].first; b < (*cells)[c].first + (*cells)[c].second; ++b)
     {
-      continue;
+      const auto [i, j] = this->Cells.Bones[b];
+      const double wanted = (1.0 - t) * this->Lengths0[b] + t * this->Lengths1[b];
+      const double l = (frame.Positions.col(j) - frame.Positions.col(i)).norm();
+      frame.CellLengthDeviation[c] = std::max(frame.CellLengthDeviation[c], Deviation(l, wanted));
     }
-    const Triangle& c = this->AllCells[g];
-    double worst = 0.0;
-    for (int k = 0; k < 3; ++k)
-    {
-      const int i = c[k], j = c[(k + 1) % 3];
-      const double target =
-        (1.0 - t) * (this->X0.col(j) - this->X0.col(i)).norm() + t * (this->X1.col(j) - this->X1.col(i)).norm();
-      const double dev = std::abs((frame.Positions.col(j) - frame.Positions.col(i)).norm() - target);
-      worst = std::max(worst, target > 0.0 ? dev / target : dev);
-    }
-    all[static_cast<Eigen::Index>(g)] = worst;
   }
-  frame.CellLengthDeviation.swap(all);
 }
 }

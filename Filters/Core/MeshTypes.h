@@ -18,6 +18,8 @@ using Vec3 = Eigen::Vector3d;
 using Points = Eigen::Matrix3Xd;
 using Triangle = std::array<int, 3>;
 using Triangles = std::vector<Triangle>;
+/// A skeleton's bone: the two joints (point indices) it joins.
+using Bone = std::array<int, 2>;
 
 /// Bad input detected by the core; what() is meant for the user.
 class InputError : public std::runtime_error

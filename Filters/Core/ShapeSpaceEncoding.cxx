@@ -8,29 +8,6 @@
 
 namespace imorph
 {
-Points TriangleNormals(const MeshTopology& topo, const Points& x)
-{
-  const int m = static_cast<int>(topo.Cells.size());
-  Points n(3, m);
-  for (int g = 0; g < m; ++g)
-  {
-    const Triangle& c = topo.Cells[g];
-    const Vec3 cr = (x.col(c[1]) - x.col(c[0])).cross(x.col(c[2]) - x.col(c[0]));
-    n.col(g) = UnitOr(cr, Vec3::Zero());
-  }
-  return n;
-}
-
-Eigen::VectorXd EdgeLengths(const MeshTopology& topo, const Points& x)
-{
-  Eigen::VectorXd l(topo.Edges.size());
-  for (size_t e = 0; e < topo.Edges.size(); ++e)
-  {
-    l[e] = (x.col(topo.Edges[e][1]) - x.col(topo.Edges[e][0])).norm();
-  }
-  return l;
-}
-
 ShapeSpacePoint Encode(
   const MeshTopology& topo, const DualTree& tree, const Points& x, const Points& fallbackNormals)
 {

@@ -7,7 +7,7 @@
 #define imorph_ShapeSpaceEncoding_h
 
 #include "DualTree.h"
-#include "MeshTopology.h"
+#include "PoseGeometry.h"
 #include "Slerp.h"
 
 namespace imorph
@@ -22,12 +22,6 @@ struct ShapeSpacePoint
   /// Per triangle, unit, right-hand rule over the triangle's own point order.
   Points Normals;
 };
-
-/// Unit normals of every triangle of a pose; a zero-area triangle gets a zero column.
-Points TriangleNormals(const MeshTopology& topo, const Points& x);
-
-/// Edge lengths of a pose.
-Eigen::VectorXd EdgeLengths(const MeshTopology& topo, const Points& x);
 
 /// Encodes a pose. Zero-area triangles take their normal from `fallbackNormals`
 /// (the other pose's), or +z when that is zero too, so the point is always valid.

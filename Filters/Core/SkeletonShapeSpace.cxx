@@ -9,8 +9,7 @@
 namespace imorph
 {
 
-void SkeletonMorph::Setup(const Points& source, const Points& target, const std::vector<Bone>& bones,
-  bool align, long long rootPoint)
+void CheckSkeleton(const Points& source, const Points& target, const std::vector<Bone>& bones, long long rootPoint)
 {
   const int n = static_cast<int>(source.cols());
   if (target.cols() != source.cols())
@@ -28,7 +27,7 @@ void SkeletonMorph::Setup(const Points& source, const Points& target, const std:
   }
   // A forest: every bone must join two trees so far apart.
   DisjointSets trees(n);
-  std::vector<std::vector<std::pair<int, int>>> adjacent(n);
+  std::vector<bool> onBone(n, false);
   for (size_t b = 0; b < bones.size(); ++b)
   {
     const int i = bones[b][0], j = bones[b][1];
@@ -45,20 +44,31 @@ void SkeletonMorph::Setup(const Points& source, const Points& target, const std:
       throw InputError("bone " + std::to_string(b) + " (joints " + std::to_string(i) + ", " +
         std::to_string(j) + ") closes a cycle: a skeleton must be a tree or a forest");
     }
-    adjacent[i].emplace_back(j, static_cast<int>(b));
-    adjacent[j].emplace_back(i, static_cast<int>(b));
+    onBone[i] = onBone[j] = true;
   }
-
   if (rootPoint >= n)
   {
     throw InputError("RootPoint " + std::to_string(rootPoint) + " is outside the skeleton's joints 0.." +
       std::to_string(n - 1) + "; give a joint id, or -1 to root each tree at its lowest joint");
   }
-  const int root = static_cast<int>(rootPoint); // below n from here on
-  if (rootPoint >= 0 && adjacent[root].empty())
+  if (rootPoint >= 0 && !onBone[static_cast<size_t>(rootPoint)])
   {
     throw InputError("RootPoint " + std::to_string(rootPoint) +
       " is a joint on no bone; give a joint of a bone, or -1 to root each tree at its lowest joint");
+  }
+}
+
+void SkeletonMorph::Setup(const Points& source, const Points& target, const std::vector<Bone>& bones,
+  bool align, long long rootPoint)
+{
+  CheckSkeleton(source, target, bones, rootPoint);
+  const int n = static_cast<int>(source.cols());
+  const int root = static_cast<int>(rootPoint); // below n: checked
+  std::vector<std::vector<std::pair<int, int>>> adjacent(n);
+  for (size_t b = 0; b < bones.size(); ++b)
+  {
+    adjacent[bones[b][0]].emplace_back(bones[b][1], static_cast<int>(b));
+    adjacent[bones[b][1]].emplace_back(bones[b][0], static_cast<int>(b));
   }
 
   this->X0 = source;

@@ -12,13 +12,16 @@
 
 namespace imorph
 {
-using Bone = std::array<int, 2>;
+/// Throws InputError naming the first defect: different joint counts, a
+/// non-finite joint, a bone outside the joints, from a joint to itself or
+/// closing a cycle, a `rootPoint` that is not a joint of a bone (negative:
+/// none asked for).
+void CheckSkeleton(const Points& source, const Points& target, const std::vector<Bone>& bones, long long rootPoint);
 
 class SkeletonMorph
 {
 public:
-  /// Validates the bones (indices in range, no bone from a joint to itself,
-  /// no cycle: InputError naming the bone) and encodes both poses. Each
+  /// Validates the skeleton (CheckSkeleton) and encodes both poses. Each
   /// tree's root is `rootPoint` if it lies in that tree, else the tree's
   /// lowest-numbered joint. A `rootPoint` that is not a joint of a bone is an
   /// InputError naming it; a negative one roots every tree at its lowest joint.

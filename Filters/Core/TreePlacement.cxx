@@ -8,6 +8,32 @@
 
 namespace imorph
 {
+std::vector<bool> ChooseAnchors(const MeshTopology& topo, const DualTree& tree)
+{
+  int count = 0;
+  const std::vector<int> piece = topo.ConnectedPieces(count);
+  std::vector<bool> pieceAnchored(count, false);
+  std::vector<bool> anchored(topo.NumberOfPoints, false);
+  // Roots in component order: the lowest-numbered component of a piece wins.
+  for (int k = 0; k < tree.NumberOfComponents(); ++k)
+  {
+    const int v = topo.Cells[tree.RootTriangle(k)][0];
+    if (!pieceAnchored[piece[v]])
+    {
+      pieceAnchored[piece[v]] = true;
+      anchored[v] = true;
+    }
+  }
+  for (int v = 0; v < topo.NumberOfPoints; ++v)
+  {
+    if (!pieceAnchored[piece[v]])
+    {
+      anchored[v] = true; // a point in no triangle
+    }
+  }
+  return anchored;
+}
+
 std::vector<int> ThirdPointIndices(const MeshTopology& topo, const DualTree& tree)
 {
   const int m = static_cast<int>(topo.Cells.size());

@@ -37,6 +37,11 @@ std::vector<int> ThirdPointIndices(const MeshTopology& topo, const DualTree& tre
 /// subtree and the rest, which depend only on the path and on themselves.
 /// Every triangle is placed from the same parent copy either way, so the
 /// soup is the same on one thread as on two.
+/// The points, per connected piece of the vertex graph, to anchor: the root
+/// point of the lowest-numbered dual component in each piece, or the point
+/// itself when it is in no triangle.
+std::vector<bool> ChooseAnchors(const MeshTopology& topo, const DualTree& tree);
+
 class TreePlacementPlan
 {
 public:

@@ -16,22 +16,25 @@ int main()
   IsometricMorphCore core;
   core.Setup(a.X, b.X, a.Cells, options);
   const double diag = BoundingBoxDiagonal(core.Source());
-  const std::vector<int> third = ThirdPointIndices(core.Topology(), core.Tree());
+  // The literal rule walks the same dual tree and shape-space segment.
+  const DualTree tree = DualTree::Build(core.Topology(), core.Source(), core.AlignedTarget(), options.Weights);
+  const ShapeSpaceSegment segment(core.Topology(), tree, core.Source(), core.AlignedTarget());
+  const std::vector<int> third = ThirdPointIndices(core.Topology(), tree);
   for (double t : { 0.25, 0.5, 0.75 })
   {
     double literalMax = 0.0;
-    const Points literal = LiteralPaperReconstruction(core.Topology(), core.Tree(), third,
-      core.Segment().Interpolate(t), (1.0 - t) * core.Source() + t * core.AlignedTarget(), literalMax);
+    const Points literal = LiteralPaperReconstruction(core.Topology(), tree, third,
+      segment.Interpolate(t), (1.0 - t) * core.Source() + t * core.AlignedTarget(), literalMax);
     const MorphFrame f = core.Evaluate(t);
     const std::string at = " at t = " + test::Num(t);
     test::CheckAtMost((f.Positions - literal).colwise().norm().maxCoeff() / diag, 1e-9, "bounded vs literal candidates, max distance / diagonal" + at);
-    test::Check(f.Candidates.MaxCandidatesPerPoint == literalMax,
+    test::Check(f.Statistic("MaxCandidatesPerPoint") == literalMax,
       "max candidates per point: literal " + test::Num(literalMax) + ", reported " +
-        test::Num(f.Candidates.MaxCandidatesPerPoint) + at);
+        test::Num(f.Statistic("MaxCandidatesPerPoint")) + at);
     test::Check(literalMax > 1000, "the hand really compounds candidates (" + test::Num(literalMax) + ")");
-    std::cout << "t = " << t << ": max candidates per point " << f.Candidates.MaxCandidatesPerPoint
-              << ", total " << f.Candidates.TotalCandidates << ", stored "
-              << f.Candidates.StoredRepresentatives << "\n";
+    std::cout << "t = " << t << ": max candidates per point " << f.Statistic("MaxCandidatesPerPoint")
+              << ", total " << f.Statistic("TotalCandidates") << ", stored "
+              << f.Statistic("StoredCandidates") << "\n";
 
     // A budget far below the literal total: the memory bound holds, the
     // counts are still the literal ones, and the result stays close.
@@ -40,10 +43,10 @@ int main()
     IsometricMorphCore bounded;
     bounded.Setup(a.X, b.X, a.Cells, tight);
     const MorphFrame g = bounded.Evaluate(t);
-    test::Check(g.Candidates.Merged, "the tight budget forces merging" + at);
-    test::CheckAtMost(g.Candidates.StoredRepresentatives,
+    test::Check(g.Statistic("CandidatesMerged") == 1.0, "the tight budget forces merging" + at);
+    test::CheckAtMost(g.Statistic("StoredCandidates"),
       20000.0 + PaperReconstruction::PointFloor * a.X.cols(), "stored representatives" + at);
-    test::Check(g.Candidates.MaxCandidatesPerPoint == literalMax, "tight budget keeps literal counts" + at);
+    test::Check(g.Statistic("MaxCandidatesPerPoint") == literalMax, "tight budget keeps literal counts" + at);
     test::Check(g.Positions.allFinite(), "tight budget: finite points" + at);
     test::CheckAtMost((g.Positions - literal).colwise().norm().maxCoeff() / diag, 1e-2,
       "tight budget vs literal, max distance / diagonal" + at);

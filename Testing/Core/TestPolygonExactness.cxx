@@ -29,7 +29,8 @@ int main()
       core.Setup(x0, x1, cells, options);
       const std::string name = std::string(variant == 2 ? "Refined" : test::Name(r)) +
         (align ? " aligned" : " unaligned");
-      test::Check(core.Tree().NumberOfComponents() == 1, name + ": the strip's dual graph is one tree");
+      test::Check(DualTree::Build(core.Topology(), core.Source(), core.AlignedTarget()).NumberOfComponents() == 1,
+        name + ": the strip's dual graph is one tree");
       const Eigen::VectorXd l0 = EdgeLengths(core.Topology(), core.Source());
       const Eigen::VectorXd l1 = EdgeLengths(core.Topology(), core.AlignedTarget());
       std::vector<Points> frames;
@@ -41,7 +42,7 @@ int main()
         const double dev =
           test::MaxRelativeLengthDeviation(core.Topology(), f.Positions, (1.0 - t) * l0 + t * l1);
         test::CheckAtMost(dev, 1e-9, name + ": max relative edge-length error at t = " + test::Num(t));
-        test::Check(f.ClampedPlacements == 0, name + ": no clamped placement");
+        test::Check(f.Statistic("ClampedPlacements") == 0, name + ": no clamped placement");
       }
       const double q = IsometryRatio(core.Topology(), frames);
       test::CheckAtMost(std::abs(q - 1.0), 1e-9, name + ": |Q/Q* - 1| over 11 frames");

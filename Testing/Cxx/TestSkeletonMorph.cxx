@@ -8,6 +8,7 @@
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkIdList.h"
 #include "vtkIntArray.h"
 #include "vtkMath.h"
 #include "vtkPointData.h"
@@ -166,6 +167,18 @@ int main()
 
   auto hand = ReadPose("hand-0.ply");
   ExpectRefused("point counts", s0, hand, "30 points but Target (port 1, target pose) has 1515");
+  vtkNew<vtkPolyData> shorter;
+  shorter->DeepCopy(s1);
+  shorter->GetPoints()->SetNumberOfPoints(29);
+  vtkNew<vtkCellArray> fewerBones;
+  for (vtkIdType c = 0; c < 28; ++c)
+  {
+    vtkNew<vtkIdList> ids;
+    s1->GetCellPoints(c, ids);
+    fewerBones->InsertNextCell(ids);
+  }
+  shorter->SetLines(fewerBones);
+  ExpectRefused("joint counts", s0, shorter, "30 points but Target (port 1, target pose) has 29");
 
   // A line of one point among the bones.
   vtkNew<vtkPolyData> stub0, stub1;

@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "LeastSquaresReconstruction.h"
+#include "SparseLeastSquares.h"
 
 #include "ParallelBlocks.h"
 
+#include <Eigen/Geometry>
+
+#include <algorithm>
 #include <cstdlib>
 #include <numeric>
 #include <string>
@@ -17,30 +20,43 @@ constexpr int ParallelTriangles = 20000;
 }
 
 
-std::vector<bool> ChooseAnchors(const MeshTopology& topo, const DualTree& tree)
+std::vector<double> StitchingWeights(const MeshTopology& topo, const Points& x0, StitchWeights kind)
 {
-  int count = 0;
-  const std::vector<int> piece = topo.ConnectedPieces(count);
-  std::vector<bool> pieceAnchored(count, false);
-  std::vector<bool> anchored(topo.NumberOfPoints, false);
-  // Roots in component order: the lowest-numbered component of a piece wins.
-  for (int k = 0; k < tree.NumberOfComponents(); ++k)
+  const size_t m = topo.Cells.size();
+  std::vector<double> w(3 * m, 1.0);
+  if (kind == StitchWeights::Uniform)
   {
-    const int v = topo.Cells[tree.RootTriangle(k)][0];
-    if (!pieceAnchored[piece[v]])
+    return w;
+  }
+  for (size_t g = 0; g < m; ++g)
+  {
+    const Triangle& c = topo.Cells[g];
+    const double area = 0.5 * (x0.col(c[1]) - x0.col(c[0])).cross(x0.col(c[2]) - x0.col(c[0])).norm();
+    for (int k = 0; k < 3; ++k)
     {
-      pieceAnchored[piece[v]] = true;
-      anchored[v] = true;
+      if (kind == StitchWeights::Area)
+      {
+        w[3 * g + k] = area;
+      }
+      else
+      {
+        // Edge k joins points k and k + 1; the angle opposite is at k + 2.
+        const Vec3 a = x0.col(c[k]) - x0.col(c[(k + 2) % 3]);
+        const Vec3 b = x0.col(c[(k + 1) % 3]) - x0.col(c[(k + 2) % 3]);
+        const double s = a.cross(b).norm();
+        w[3 * g + k] = s > 0.0 ? 0.5 * a.dot(b) / s : 0.0;
+      }
     }
   }
-  for (int v = 0; v < topo.NumberOfPoints; ++v)
+  // Normalise to a mean weight of 1, and keep every weight positive so the
+  // system stays positive definite (obtuse angles give negative cotangents).
+  const double mean = std::accumulate(w.begin(), w.end(), 0.0) / std::max<size_t>(1, w.size());
+  const double scale = mean > 0.0 ? 1.0 / mean : 1.0;
+  for (double& v : w)
   {
-    if (!pieceAnchored[piece[v]])
-    {
-      anchored[v] = true; // a point in no triangle
-    }
+    v = std::max(v * scale, 1e-3);
   }
-  return anchored;
+  return w;
 }
 
 bool HaveCholmod()
@@ -134,16 +150,13 @@ LeastSquaresStitching::LeastSquaresStitching(const MeshTopology& topo,
   this->Simplicial->compute(l);
 }
 
-void LeastSquaresStitching::Stitch(const MeshTopology& topo, const TriangleSoup& soup, Points& x) const
+void LeastSquaresStitching::StitchCopies(const MeshTopology& topo, const Points& copies, Points& x) const
 {
   // The copies' edge vectors are read where the divergence needs them, not
-  // stored first: at 1.35M triangles that buffer was 97 MB written and read
+  // stored first: on large meshes that buffer would be written and read
   // again every frame.
   this->StitchWith(topo,
-    [&soup](int g, int k) {
-      return Vec3(soup.Copies.col(3 * g + (k + 1) % 3) - soup.Copies.col(3 * g + k));
-    },
-    x);
+    [&copies](int g, int k) { return Vec3(copies.col(3 * g + (k + 1) % 3) - copies.col(3 * g + k)); }, x);
 }
 
 void LeastSquaresStitching::StitchEdges(const MeshTopology& topo, const Points& edges, Points& x) const
@@ -214,7 +227,7 @@ void LeastSquaresStitching::StitchWith(const MeshTopology& topo, const EdgeOf& e
 }
 
 Eigen::VectorXd LeastSquaresStitching::CopySpread(
-  const MeshTopology& topo, const TriangleSoup& soup, const Points& x)
+  const MeshTopology& topo, const Points& copies, const Points& x)
 {
   // Two halves of the triangles accumulate apart, as for the divergence.
   const int m = static_cast<int>(topo.Cells.size());
@@ -227,7 +240,7 @@ Eigen::VectorXd LeastSquaresStitching::CopySpread(
       for (int k = 0; k < 3; ++k)
       {
         const int v = topo.Cells[g][k];
-        sum(v, half) += (soup.Copies.col(3 * g + k) - x.col(v)).squaredNorm();
+        sum(v, half) += (copies.col(3 * g + k) - x.col(v)).squaredNorm();
         count(v, half) += 1.0;
       }
     }

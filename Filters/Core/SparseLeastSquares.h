@@ -1,14 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The product's default reconstruction: place the triangle soup along the
-// dual tree, then stitch it into one mesh by least squares, minimising over
-// every triangle g and each of its edges (i, j) |(x_j - x_i) - e_ij^g|^2
-// with one anchored point per connected piece. The normal matrix (a graph
-// Laplacian) depends only on the connectivity, so it is factorised once per
-// input and every frame costs one back-substitution.
-#ifndef imorph_LeastSquaresReconstruction_h
-#define imorph_LeastSquaresReconstruction_h
+// The sparse least-squares room every stitched method shares: points from
+// wanted edge vectors, minimising over every triangle g and each of its
+// edges (i, j) w_ij^g |(x_j - x_i) - e_ij^g|^2 with the anchored points
+// given. The normal matrix (a weighted graph Laplacian) depends only on the
+// connectivity, the anchors and the weights, so it is factorised once per
+// input (CHOLMOD's supernodal factorisation or Eigen's SimplicialLDLT) and
+// every solve is one back-substitution.
+#ifndef imorph_SparseLeastSquares_h
+#define imorph_SparseLeastSquares_h
 
-#include "TreePlacement.h"
+#include "MeshTopology.h"
 
 #include <Eigen/SparseCholesky>
 #ifdef ISOMETRICMORPH_HAVE_CHOLMOD
@@ -26,6 +27,17 @@ enum class SparseSolver
   Cholmod         ///< SuiteSparse CHOLMOD (supernodal), when built with it
 };
 
+/// How each triangle's edge terms are weighted.
+enum class StitchWeights
+{
+  Uniform,  ///< every triangle edge alike
+  Area,     ///< each triangle's edges weighted by its area in S0
+  Cotangent ///< the Poisson (Dirichlet) energy: cotangent of the opposite angle in S0
+};
+
+/// Per-(triangle, edge) weights for the least-squares stitching, 3 per triangle.
+std::vector<double> StitchingWeights(const MeshTopology& topo, const Points& x0, StitchWeights kind);
+
 /// Whether this build has CHOLMOD, and the solver used by default: CHOLMOD
 /// when available (measured faster per frame at every size, see the benchmark report).
 bool HaveCholmod();
@@ -41,16 +53,17 @@ public:
   LeastSquaresStitching(const MeshTopology& topo, const std::vector<bool>& anchored,
     const std::vector<double>& weights = {}, SparseSolver solver = DefaultSparseSolver());
 
-  /// Stitches the soup. `x` holds the anchored positions on entry and all
+  /// Stitches a triangle soup: column 3g + k of `copies` is triangle g's
+  /// copy of its point k. `x` holds the anchored positions on entry and all
   /// positions on exit.
-  void Stitch(const MeshTopology& topo, const TriangleSoup& soup, Points& x) const;
+  void StitchCopies(const MeshTopology& topo, const Points& copies, Points& x) const;
 
   /// The general solve: column 3g + k of `edges` is the wanted vector of
   /// edge k (from point k to point k + 1) of triangle g.
   void StitchEdges(const MeshTopology& topo, const Points& edges, Points& x) const;
 
   /// Per point, the RMS distance of its triangle copies to its stitched position.
-  static Eigen::VectorXd CopySpread(const MeshTopology& topo, const TriangleSoup& soup, const Points& x);
+  static Eigen::VectorXd CopySpread(const MeshTopology& topo, const Points& copies, const Points& x);
 
 private:
   /// The solve for the edge vectors edgeOf(g, k) (edge k of triangle g).
@@ -71,10 +84,6 @@ private:
   mutable Points SecondHalfDivergence;
 };
 
-/// The points, per connected piece of the vertex graph, to anchor: the root
-/// point of the lowest-numbered dual component in each piece, or the point
-/// itself when it is in no triangle.
-std::vector<bool> ChooseAnchors(const MeshTopology& topo, const DualTree& tree);
 }
 
 #endif

@@ -1,0 +1,16 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "DeformationGradientMethod.h"
+
+namespace imorph
+{
+void DeformationGradientMethod::Setup(const PosePair& poses, const ProgressCallback&)
+{
+  this->Topology = poses.Topology;
+  this->Gradient.Setup(*poses.Topology, poses.Source, poses.Target, this->Weights);
+}
+
+void DeformationGradientMethod::Evaluate(double t, MorphFrame& frame, const ProgressCallback&)
+{
+  this->Gradient.Evaluate(*this->Topology, t, frame.Positions); // starts from the linear blend
+}
+}

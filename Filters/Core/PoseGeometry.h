@@ -1,0 +1,25 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// What a single pose's geometry gives on the shared topology: triangle
+// normals, edge lengths and the signed dihedral angle across every dual arc.
+// The shape space encodes the first two; the dual tree weighs its arcs by
+// the change of the third.
+#ifndef imorph_PoseGeometry_h
+#define imorph_PoseGeometry_h
+
+#include "MeshTopology.h"
+
+namespace imorph
+{
+/// Unit normals of every triangle of a pose; a zero-area triangle gets a zero column.
+Points TriangleNormals(const MeshTopology& topo, const Points& x);
+
+/// Edge lengths of a pose.
+Eigen::VectorXd EdgeLengths(const MeshTopology& topo, const Points& x);
+
+/// Signed dihedral angle across every dual arc of a pose, in (-pi, pi]:
+/// the angle from the first triangle's normal to the second's about the
+/// shared edge, oriented from its lower to its higher point index.
+Eigen::VectorXd SignedDihedralAngles(const MeshTopology& topo, const Points& x);
+}
+
+#endif
