@@ -8,18 +8,16 @@ namespace imorph
 void PaperMethod::Setup(const PosePair& poses, const ProgressCallback& progress)
 {
   this->Topology = poses.Topology;
-  this->Tree = DualTree::Build(*poses.Topology, poses.Source, poses.Target, this->Weights);
-  ReportProgress(progress, 0.3);
-  this->Segment = ShapeSpaceSegment(*poses.Topology, this->Tree, poses.Source, poses.Target);
-  this->ThirdPoints = ThirdPointIndices(*poses.Topology, this->Tree);
-  this->Interpolated = ShapeSpacePoint();
+  this->Encoded = EncodedPoses(*poses.Topology, poses.Source, poses.Target, this->Weights);
+  ReportProgress(progress, 0.5);
+  this->ThirdPoints = ThirdPointIndices(*poses.Topology, this->Encoded.Tree);
 }
 
 void PaperMethod::Evaluate(double t, MorphFrame& frame, const ProgressCallback&)
 {
-  this->Segment.Interpolate(t, this->Interpolated);
+  const ShapeSpacePoint& s = this->Encoded.At(t);
   const CandidateStatistics c = this->Paper.Reconstruct(
-    *this->Topology, this->Tree, this->ThirdPoints, this->Interpolated, frame.Positions, frame.PointSpread);
+    *this->Topology, this->Encoded.Tree, this->ThirdPoints, s, frame.Positions, frame.PointSpread);
   frame.Statistics.emplace_back("MaxCandidatesPerPoint", c.MaxCandidatesPerPoint);
   frame.Statistics.emplace_back("TotalCandidates", c.TotalCandidates);
   frame.Statistics.emplace_back("StoredCandidates", c.StoredRepresentatives);

@@ -29,11 +29,9 @@ public:
 private:
   DualTree::ArcWeights Weights;
   const MeshTopology* Topology = nullptr;
-  DualTree Tree;
-  ShapeSpaceSegment Segment;
+  EncodedPoses Encoded;
   std::vector<int> ThirdPoints;
   PaperReconstruction Paper;
-  ShapeSpacePoint Interpolated;
 };
 }
 

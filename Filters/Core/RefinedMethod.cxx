@@ -7,10 +7,9 @@ void RefinedMethod::Setup(const PosePair& poses, const ProgressCallback& progres
 {
   const MeshTopology& topo = *poses.Topology;
   this->Topology = &topo;
-  const DualTree tree = DualTree::Build(topo, poses.Source, poses.Target, this->Weights);
+  this->Encoded = EncodedPoses(topo, poses.Source, poses.Target, this->Weights);
+  const DualTree& tree = this->Encoded.Tree;
   ReportProgress(progress, 0.3);
-  this->Segment = ShapeSpaceSegment(topo, tree, poses.Source, poses.Target);
-  this->Interpolated = ShapeSpacePoint();
   this->FromShapeSpace = tree.NumberOfTreeArcs() == static_cast<int>(topo.Arcs.size());
   this->Stitching.reset();
   this->Placement = TreePlacementPlan();
@@ -26,15 +25,9 @@ void RefinedMethod::Setup(const PosePair& poses, const ProgressCallback& progres
 void RefinedMethod::Evaluate(double t, MorphFrame& frame, const ProgressCallback& progress)
 {
   // The normals' SLERP only where something reads it; otherwise the lengths.
-  ShapeSpacePoint& s = this->Interpolated;
-  if (this->Options.NormalWeight > 0.0 || this->FromShapeSpace)
-  {
-    this->Segment.Interpolate(t, s);
-  }
-  else
-  {
-    s.Lengths = (1.0 - t) * this->Segment.Start().Lengths + t * this->Segment.End().Lengths;
-  }
+  const ShapeSpacePoint& s = this->Options.NormalWeight > 0.0 || this->FromShapeSpace
+    ? this->Encoded.At(t)
+    : this->Encoded.LengthsAt(t);
   if (this->FromShapeSpace)
   {
     this->Placement.Place(s, this->Soup);

@@ -34,8 +34,7 @@ private:
   DualTree::ArcWeights Weights;
   const MeshTopology* Topology = nullptr;
   DeformationGradientMorph Gradient;
-  ShapeSpaceSegment Segment;
-  ShapeSpacePoint Interpolated;
+  EncodedPoses Encoded;
   /// The exact start, where the dual graph is a tree.
   bool FromShapeSpace = false;
   TreePlacementPlan Placement;

@@ -88,4 +88,22 @@ void ShapeSpaceSegment::Interpolate(double t, ShapeSpacePoint& s) const
     }
   });
 }
+
+EncodedPoses::EncodedPoses(const MeshTopology& topo, const Points& x0, const Points& x1, DualTree::ArcWeights weights)
+  : Tree(DualTree::Build(topo, x0, x1, weights))
+  , Segment(topo, this->Tree, x0, x1)
+{
+}
+
+const ShapeSpacePoint& EncodedPoses::At(double t)
+{
+  this->Segment.Interpolate(t, this->Interpolated);
+  return this->Interpolated;
+}
+
+const ShapeSpacePoint& EncodedPoses::LengthsAt(double t)
+{
+  this->Interpolated.Lengths = (1.0 - t) * this->Segment.Start().Lengths + t * this->Segment.End().Lengths;
+  return this->Interpolated;
+}
 }

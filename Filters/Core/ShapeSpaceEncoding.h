@@ -52,6 +52,25 @@ private:
   std::vector<SlerpArc> NormalArcs;
   std::vector<SlerpArc> RootArcs;
 };
+
+/// Both poses in shape space along their dual tree, with s(t) interpolated
+/// into storage reused from frame to frame: what every shape-space method
+/// holds.
+struct EncodedPoses
+{
+  DualTree Tree;
+  ShapeSpaceSegment Segment;
+
+  EncodedPoses() = default;
+  EncodedPoses(const MeshTopology& topo, const Points& x0, const Points& x1, DualTree::ArcWeights weights);
+  /// s(t), valid until the next call.
+  const ShapeSpacePoint& At(double t);
+  /// Only s(t)'s lengths (the rest of the returned point is stale).
+  const ShapeSpacePoint& LengthsAt(double t);
+
+private:
+  ShapeSpacePoint Interpolated;
+};
 }
 
 #endif

@@ -5,21 +5,17 @@ namespace imorph
 {
 void ShapeSpaceMethod::Setup(const PosePair& poses, const ProgressCallback& progress)
 {
-  this->Topology = poses.Topology;
-  this->Tree = DualTree::Build(*poses.Topology, poses.Source, poses.Target, this->Weights);
-  ReportProgress(progress, 0.3);
-  this->Segment = ShapeSpaceSegment(*poses.Topology, this->Tree, poses.Source, poses.Target);
+  const MeshTopology& topo = *poses.Topology;
+  this->Topology = &topo;
+  this->Encoded = EncodedPoses(topo, poses.Source, poses.Target, this->Weights);
   ReportProgress(progress, 0.5);
-  this->Stitching =
-    std::make_unique<LeastSquaresStitching>(*poses.Topology, ChooseAnchors(*poses.Topology, this->Tree));
-  this->Placement = TreePlacementPlan(*poses.Topology, this->Tree);
-  this->Interpolated = ShapeSpacePoint();
+  this->Stitching = std::make_unique<LeastSquaresStitching>(topo, ChooseAnchors(topo, this->Encoded.Tree));
+  this->Placement = TreePlacementPlan(topo, this->Encoded.Tree);
 }
 
 void ShapeSpaceMethod::Evaluate(double t, MorphFrame& frame, const ProgressCallback& progress)
 {
-  this->Segment.Interpolate(t, this->Interpolated);
-  this->Placement.Place(this->Interpolated, this->Soup);
+  this->Placement.Place(this->Encoded.At(t), this->Soup);
   ReportProgress(progress, 0.5);
   // Anchors sit on their interpolated (linear) positions, already in the frame.
   this->Stitching->StitchCopies(*this->Topology, this->Soup.Copies, frame.Positions);

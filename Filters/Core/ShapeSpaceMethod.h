@@ -30,12 +30,10 @@ public:
 private:
   DualTree::ArcWeights Weights;
   const MeshTopology* Topology = nullptr;
-  DualTree Tree;
-  ShapeSpaceSegment Segment;
+  EncodedPoses Encoded;
   TreePlacementPlan Placement;
   std::unique_ptr<LeastSquaresStitching> Stitching;
-  TriangleSoup Soup;           // reused per frame
-  ShapeSpacePoint Interpolated; // s(t), its storage reused
+  TriangleSoup Soup; // reused per frame
 };
 }
 
