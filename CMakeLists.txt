@@ -24,8 +24,9 @@ find_package(ParaView 5.11 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.70 REQUIRED)
 
-# The VTK-free core.
+# The VTK-free core, and the metrics the tests and the benchmark judge it by.
 add_subdirectory(Filters/Core)
+add_subdirectory(Metrics)
 
 # The VTK module, built and installed as its own CMake package so C++ users
 # can link vtkIsometricMorph without ParaView's plugin machinery.
@@ -71,9 +72,8 @@ paraview_plugin_build(
   ADD_INSTALL_RPATHS ON
   AUTOLOAD IsometricMorph)
 
-# Where the built plugin lives, for tests and the demo.
-set(ISOMETRICMORPH_PLUGIN_PATH
-  "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/IsometricMorph/IsometricMorph.so")
+# Where the built plugin lives, for the tests.
+set(ISOMETRICMORPH_PLUGIN_PATH "$<TARGET_FILE:IsometricMorph>")
 
 add_subdirectory(Examples)
 add_subdirectory(Benchmarks)

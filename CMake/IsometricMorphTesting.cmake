@@ -2,6 +2,30 @@
 # these add what an exit code alone cannot say.
 
 set(_isometricmorph_run_checked "${CMAKE_CURRENT_LIST_DIR}/RunChecked.cmake")
+get_filename_component(_isometricmorph_root "${CMAKE_CURRENT_LIST_DIR}/.." ABSOLUTE)
+
+# The core's tests (plain C++, no VTK, no display), in the main build and,
+# but for the slow real-data one, in the sanitizer build.
+set(ISOMETRICMORPH_CORE_TESTS
+  TestDeformationGradient
+  TestEndpoints
+  TestPaperCandidatesFaithful
+  TestPolygonExactness
+  TestRealDataQuality
+  TestRefinement
+  TestRigidMotion
+  TestSkeletonSynthetic
+  TestSlerp
+  TestTreePlacement)
+
+# Testing/Core/<test>.cxx as the test <prefix>.<test>, on the core and the metrics.
+function(isometricmorph_add_core_test prefix test)
+  add_executable(${test} "${_isometricmorph_root}/Testing/Core/${test}.cxx")
+  target_link_libraries(${test} PRIVATE IsometricMorphCore IsometricMorphMetrics)
+  target_include_directories(${test} PRIVATE "${_isometricmorph_root}/Testing/Core")
+  target_compile_definitions(${test} PRIVATE ISOMETRICMORPH_DATA_DIR="${_isometricmorph_root}/Data")
+  add_test(NAME ${prefix}.${test} COMMAND ${test})
+endfunction()
 
 # A test that passes only when COMMAND exits 0 and prints a line matching
 # EXPECT (its proof of having done the work). With EXPECT_FAILURE, a negative

@@ -11,7 +11,7 @@ vtk_module_include(IsometricMorph::IsometricMorphFilters
   PRIVATE "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Core>")
 vtk_module_link(IsometricMorph::IsometricMorphFilters
   PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen> $<BUILD_INTERFACE:Boost::headers>)
-if (CHOLMOD_LIBRARY AND ISOMETRICMORPH_USE_CHOLMOD)
+if (ISOMETRICMORPH_HAVE_CHOLMOD_BUILD) # decided once, in Core/
   vtk_module_definitions(IsometricMorph::IsometricMorphFilters PRIVATE ISOMETRICMORPH_HAVE_CHOLMOD)
   vtk_module_include(IsometricMorph::IsometricMorphFilters PRIVATE "$<BUILD_INTERFACE:${CHOLMOD_INCLUDE_DIR}>")
   vtk_module_link(IsometricMorph::IsometricMorphFilters PRIVATE "${CHOLMOD_LIBRARY}")

@@ -179,10 +179,10 @@ static_assert(vtkIsometricMorph::SHAPE_SPACE == static_cast<int>(imorph::Method:
 static_assert(vtkIsometricMorph::LEAST_SQUARES == static_cast<int>(imorph::Reconstruction::LeastSquares) &&
     vtkIsometricMorph::PAPER == static_cast<int>(imorph::Reconstruction::Paper),
   "ReconstructionType and imorph::Reconstruction differ");
-static_assert(vtkIsometricMorph::UNIFORM_WEIGHTS == static_cast<int>(imorph::StitchWeights::Uniform) &&
-    vtkIsometricMorph::AREA_WEIGHTS == static_cast<int>(imorph::StitchWeights::Area) &&
-    vtkIsometricMorph::COTANGENT_WEIGHTS == static_cast<int>(imorph::StitchWeights::Cotangent),
-  "StitchingWeightType and imorph::StitchWeights differ");
+static_assert(vtkIsometricMorph::UNIFORM_WEIGHTS == static_cast<int>(imorph::PoissonWeights::Uniform) &&
+    vtkIsometricMorph::AREA_WEIGHTS == static_cast<int>(imorph::PoissonWeights::Area) &&
+    vtkIsometricMorph::COTANGENT_WEIGHTS == static_cast<int>(imorph::PoissonWeights::Cotangent),
+  "StitchingWeightType and imorph::PoissonWeights differ");
 static_assert(vtkIsometricMorph::DIHEDRAL_CHANGE == static_cast<int>(imorph::DualTree::ArcWeights::DihedralChange) &&
     vtkIsometricMorph::UNIFORM == static_cast<int>(imorph::DualTree::ArcWeights::Uniform),
   "ArcWeightType and imorph::DualTree::ArcWeights differ");
@@ -284,8 +284,8 @@ imorph::MorphOptions OptionsOf(vtkIsometricMorph* filter)
   options.Align = filter->GetAlignment();
   options.MorphMethod = static_cast<imorph::Method>(filter->GetMethod());
   options.MorphReconstruction = static_cast<imorph::Reconstruction>(filter->GetReconstruction());
-  options.Weights = static_cast<imorph::DualTree::ArcWeights>(filter->GetArcWeights());
-  options.Weighting = static_cast<imorph::StitchWeights>(filter->GetStitchingWeights());
+  options.ArcWeighting = static_cast<imorph::DualTree::ArcWeights>(filter->GetArcWeights());
+  options.PoissonWeighting = static_cast<imorph::PoissonWeights>(filter->GetStitchingWeights());
   options.CandidateBudget = static_cast<size_t>(filter->GetCandidateBudget());
   options.Refinement.Iterations = filter->GetRefinementIterations();
   options.Refinement.NormalWeight = filter->GetNormalWeight();

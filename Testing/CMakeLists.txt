@@ -1,17 +1,7 @@
 set(ISOMETRICMORPH_DATA_DIR "${PROJECT_SOURCE_DIR}/Data")
 
 # Core tests: plain C++, no VTK, no display.
-set(core_tests
-  TestDeformationGradient
-  TestEndpoints
-  TestPaperCandidatesFaithful
-  TestPolygonExactness
-  TestRealDataQuality
-  TestRefinement
-  TestRigidMotion
-  TestSkeletonSynthetic
-  TestSlerp
-  TestTreePlacement)
+set(core_tests ${ISOMETRICMORPH_CORE_TESTS})
 if (ISOMETRICMORPH_HAVE_CHOLMOD_BUILD)
   list(APPEND core_tests TestSupernodalSolve) # the CHOLMOD build's own back-substitution
 else ()
@@ -19,11 +9,7 @@ else ()
     "this build does not use CHOLMOD (libsuitesparse-dev not found, or ISOMETRICMORPH_USE_CHOLMOD off), so it solves with Eigen's SimplicialLDLT and has no supernodal back-substitution to test")
 endif ()
 foreach (test IN LISTS core_tests)
-  add_executable(${test} Core/${test}.cxx)
-  target_link_libraries(${test} PRIVATE IsometricMorphCore)
-  target_include_directories(${test} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Core")
-  target_compile_definitions(${test} PRIVATE ISOMETRICMORPH_DATA_DIR="${ISOMETRICMORPH_DATA_DIR}")
-  add_test(NAME Core.${test} COMMAND ${test})
+  isometricmorph_add_core_test(Core ${test})
 endforeach ()
 
 # The core fuzzer (also run under the sanitizers): every valid random case
@@ -33,6 +19,12 @@ target_link_libraries(FuzzCore PRIVATE IsometricMorphCore)
 target_include_directories(FuzzCore PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Core")
 isometricmorph_add_checked_test(NAME Core.FuzzCore EXPECT "defects refused naming the defect, 0 failures"
   COMMAND "$<TARGET_FILE:FuzzCore>" 2000 7)
+
+# The core's include layers (no include a floor up), and their picture current.
+find_program(SYSTEM_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+isometricmorph_add_checked_test(NAME Core.IncludeLayers EXPECT "include layers: [0-9]+ files, [0-9]+ includes, 0 problems"
+  COMMAND "${SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/Layers/check_layers.py"
+    "${PROJECT_SOURCE_DIR}/Filters/Core" --compare "${PROJECT_SOURCE_DIR}/Documentation/includes.md")
 
 add_subdirectory(Cxx)
 add_subdirectory(Python)

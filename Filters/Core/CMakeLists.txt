@@ -10,7 +10,6 @@ add_library(IsometricMorphCore OBJECT
   IsometricRefinement.cxx
   MeshTopology.cxx
   MorphMethod.cxx
-  MorphMetrics.cxx
   PaperMethod.cxx
   PaperReconstruction.cxx
   PoseGeometry.cxx

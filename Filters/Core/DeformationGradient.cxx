@@ -35,7 +35,7 @@ bool EdgeFrame(const Points& x, const Triangle& c, Eigen::Matrix3d& frame)
 }
 
 void DeformationGradientMorph::Setup(
-  const MeshTopology& topo, const Points& x0, const Points& x1, StitchWeights weights, bool unwrap)
+  const MeshTopology& topo, const Points& x0, const Points& x1, PoissonWeights weights, bool unwrap)
 {
   const int m = static_cast<int>(topo.Cells.size());
   const int n = topo.NumberOfPoints;
@@ -163,7 +163,7 @@ void DeformationGradientMorph::Setup(
     this->Centroid0.col(p) /= this->PieceSize[p];
     this->Centroid1.col(p) /= this->PieceSize[p];
   }
-  this->Stitching = std::make_unique<LeastSquaresStitching>(topo, anchored, StitchingWeights(topo, x0, weights));
+  this->Stitching = std::make_unique<LeastSquaresStitching>(topo, anchored, PoissonEdgeWeights(topo, x0, weights));
 }
 
 void DeformationGradientMorph::Evaluate(const MeshTopology& topo, double t, Points& x) const

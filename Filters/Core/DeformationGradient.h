@@ -22,7 +22,7 @@ public:
   static constexpr double UnwrapAngle = 150.0 * M_PI / 180.0;
 
   /// `unwrap` false keeps every rotation on its shortest arc (for comparison).
-  void Setup(const MeshTopology& topo, const Points& x0, const Points& x1, StitchWeights weights,
+  void Setup(const MeshTopology& topo, const Points& x0, const Points& x1, PoissonWeights weights,
     bool unwrap = true);
 
   /// S(t) into x. On entry x holds the linear blend (1 - t) S0 + t S1 (the

@@ -13,7 +13,7 @@ namespace imorph
 class DeformationGradientMethod : public MorphMethod
 {
 public:
-  explicit DeformationGradientMethod(StitchWeights weights)
+  explicit DeformationGradientMethod(PoissonWeights weights)
     : Weights(weights)
   {
   }
@@ -21,7 +21,7 @@ public:
   void Evaluate(double t, MorphFrame& frame, const ProgressCallback& progress) override;
 
 private:
-  StitchWeights Weights;
+  PoissonWeights Weights;
   const MeshTopology* Topology = nullptr;
   DeformationGradientMorph Gradient;
 };

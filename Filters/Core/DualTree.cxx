@@ -32,8 +32,8 @@ DualTree DualTree::Build(
 
   // Kruskal's algorithm on the arcs sorted by weight (ties by arc index, so
   // the tree is deterministic), with the Boost Graph Library's disjoint sets.
-  // Sorting once and streaming is several times faster than a priority
-  // queue over half a million arcs.
+  // Sorting once and streaming touches memory in order, where a priority
+  // queue over every arc would not.
   std::vector<int> byWeight(na);
   std::iota(byWeight.begin(), byWeight.end(), 0);
   std::sort(byWeight.begin(), byWeight.end(),

@@ -67,16 +67,16 @@ std::unique_ptr<MorphMethod> MakeMorphMethod(const MorphOptions& options, bool s
   switch (options.MorphMethod)
   {
     case Method::DeformationGradient:
-      return std::make_unique<DeformationGradientMethod>(options.Weighting);
+      return std::make_unique<DeformationGradientMethod>(options.PoissonWeighting);
     case Method::Refined:
-      return std::make_unique<RefinedMethod>(options.Refinement, options.Weights);
+      return std::make_unique<RefinedMethod>(options.Refinement, options.ArcWeighting);
     case Method::ShapeSpace:
     default:
       if (options.MorphReconstruction == Reconstruction::Paper)
       {
-        return std::make_unique<PaperMethod>(options.Weights, options.CandidateBudget);
+        return std::make_unique<PaperMethod>(options.ArcWeighting, options.CandidateBudget);
       }
-      return std::make_unique<ShapeSpaceMethod>(options.Weights);
+      return std::make_unique<ShapeSpaceMethod>(options.ArcWeighting);
   }
 }
 

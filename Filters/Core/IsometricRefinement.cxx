@@ -54,7 +54,7 @@ void RefineTowardShapeSpace(const MeshTopology& topo, const DeformationGradientM
           sinSum += target[k].x() * cy - target[k].y() * cx;
         }
         // Sums of squared lengths: far from overflow, so no std::hypot (its
-        // care for the extremes was 4% of a refined frame).
+        // care for the extremes costs time in the innermost loop).
         const double r = std::sqrt(cosSum * cosSum + sinSum * sinSum);
         const double co = r > 0.0 ? cosSum / r : 1.0, si = r > 0.0 ? sinSum / r : 0.0;
         for (int k = 0; k < 3; ++k)

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Refinement toward the shape-space metric (SPEC.md, "Beyond the paper"):
+// Refinement toward the shape-space metric (Documentation/metrics.md):
 // from a starting frame (the deformation gradient's), N as-rigid-as-possible
 // local/global iterations toward the triangles whose edge lengths are the
 // linearly interpolated ones. Local: per triangle the rotation that best maps
@@ -26,9 +26,9 @@ struct RefinementOptions
   /// Threads for the local step (0: all cores).
   int Threads = 0;
   /// Weights of the global solve (and of the deformation-gradient start).
-  /// Uniform measured best here: horse RMS error 0.0068 at 5 iterations
-  /// against 0.0115 with cotangent weights.
-  StitchWeights Weights = StitchWeights::Uniform;
+  /// Uniform: every edge has its own target length, so none should weigh
+  /// more (the benchmark report compares the weightings).
+  PoissonWeights PoissonWeighting = PoissonWeights::Uniform;
 };
 
 /// Refines x in place. `lengths`: interpolated length of every edge at t;

@@ -31,12 +31,12 @@ struct MorphOptions
   bool Align = true;
   Method MorphMethod = Method::ShapeSpace;
   Reconstruction MorphReconstruction = Reconstruction::LeastSquares;
-  DualTree::ArcWeights Weights = DualTree::ArcWeights::DihedralChange;
+  DualTree::ArcWeights ArcWeighting = DualTree::ArcWeights::DihedralChange;
   /// `Paper`: weighted candidate representatives stored in all (32 bytes each)
   /// before nearby candidates are merged; see PaperReconstruction.
   size_t CandidateBudget = PaperReconstruction::DefaultBudget;
   /// `DeformationGradient`: weights of the Poisson stitching.
-  StitchWeights Weighting = StitchWeights::Cotangent;
+  PoissonWeights PoissonWeighting = PoissonWeights::Cotangent;
   /// `Refined`: iterations, normal pull and threads of the refinement.
   RefinementOptions Refinement;
   /// Skeletons: the joint each tree is rooted at where it lies in that tree
@@ -48,11 +48,11 @@ struct MorphOptions
 inline bool operator==(const MorphOptions& a, const MorphOptions& b)
 {
   return a.Align == b.Align && a.MorphMethod == b.MorphMethod &&
-    a.MorphReconstruction == b.MorphReconstruction && a.Weights == b.Weights &&
-    a.CandidateBudget == b.CandidateBudget && a.Weighting == b.Weighting &&
+    a.MorphReconstruction == b.MorphReconstruction && a.ArcWeighting == b.ArcWeighting &&
+    a.CandidateBudget == b.CandidateBudget && a.PoissonWeighting == b.PoissonWeighting &&
     a.Refinement.Iterations == b.Refinement.Iterations &&
     a.Refinement.NormalWeight == b.Refinement.NormalWeight &&
-    a.Refinement.Threads == b.Refinement.Threads && a.Refinement.Weights == b.Refinement.Weights &&
+    a.Refinement.Threads == b.Refinement.Threads && a.Refinement.PoissonWeighting == b.Refinement.PoissonWeighting &&
     a.RootPoint == b.RootPoint;
 }
 

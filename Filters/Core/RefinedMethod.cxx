@@ -19,7 +19,7 @@ void RefinedMethod::Setup(const PosePair& poses, const ProgressCallback& progres
     this->Placement = TreePlacementPlan(topo, tree);
   }
   ReportProgress(progress, 0.5);
-  this->Gradient.Setup(topo, poses.Source, poses.Target, this->Options.Weights);
+  this->Gradient.Setup(topo, poses.Source, poses.Target, this->Options.PoissonWeighting);
 }
 
 void RefinedMethod::Evaluate(double t, MorphFrame& frame, const ProgressCallback& progress)

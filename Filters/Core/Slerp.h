@@ -43,7 +43,7 @@ Vec3 AnyPerpendicular(const Vec3& a);
 
 /// v normalised, or AnyPerpendicular(a) when v vanishes. Unlike
 /// UnitOr(v, AnyPerpendicular(a)) it computes the perpendicular only when
-/// needed: per triangle and per frame that call was 5% of a refined frame.
+/// needed: it is called per triangle and per frame, and v almost never vanishes.
 inline Vec3 UnitOrPerpendicular(const Vec3& v, const Vec3& a)
 {
   const double n = v.norm();

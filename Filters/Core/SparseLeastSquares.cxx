@@ -20,11 +20,11 @@ constexpr int ParallelTriangles = 20000;
 }
 
 
-std::vector<double> StitchingWeights(const MeshTopology& topo, const Points& x0, StitchWeights kind)
+std::vector<double> PoissonEdgeWeights(const MeshTopology& topo, const Points& x0, PoissonWeights kind)
 {
   const size_t m = topo.Cells.size();
   std::vector<double> w(3 * m, 1.0);
-  if (kind == StitchWeights::Uniform)
+  if (kind == PoissonWeights::Uniform)
   {
     return w;
   }
@@ -34,7 +34,7 @@ std::vector<double> StitchingWeights(const MeshTopology& topo, const Points& x0,
     const double area = 0.5 * (x0.col(c[1]) - x0.col(c[0])).cross(x0.col(c[2]) - x0.col(c[0])).norm();
     for (int k = 0; k < 3; ++k)
     {
-      if (kind == StitchWeights::Area)
+      if (kind == PoissonWeights::Area)
       {
         w[3 * g + k] = area;
       }

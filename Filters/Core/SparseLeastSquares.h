@@ -28,7 +28,7 @@ enum class SparseSolver
 };
 
 /// How each triangle's edge terms are weighted.
-enum class StitchWeights
+enum class PoissonWeights
 {
   Uniform,  ///< every triangle edge alike
   Area,     ///< each triangle's edges weighted by its area in S0
@@ -36,10 +36,10 @@ enum class StitchWeights
 };
 
 /// Per-(triangle, edge) weights for the least-squares stitching, 3 per triangle.
-std::vector<double> StitchingWeights(const MeshTopology& topo, const Points& x0, StitchWeights kind);
+std::vector<double> PoissonEdgeWeights(const MeshTopology& topo, const Points& x0, PoissonWeights kind);
 
 /// Whether this build has CHOLMOD, and the solver used by default: CHOLMOD
-/// when available (measured faster per frame at every size, see the benchmark report).
+/// when available (the benchmark report compares the two).
 bool HaveCholmod();
 SparseSolver DefaultSparseSolver();
 

@@ -3,8 +3,8 @@
 // CHOLMOD's supernodal factor but without CHOLMOD's solve. A frame solves
 // for three right-hand sides (x, y, z) only, where CHOLMOD's solve calls
 // BLAS once per supernode and BLAS repacks every diagonal block on every
-// call: measured, that bookkeeping and not the arithmetic was most of a
-// frame. Here each point's three coordinates are contiguous (the Points
+// call, bookkeeping that outweighs the arithmetic for three right-hand
+// sides. Here each point's three coordinates are contiguous (the Points
 // layout), the supernodes are walked with plain loops, and the elimination
 // forest is split once into two halves solved on two threads.
 #ifndef imorph_SupernodalSolve_h

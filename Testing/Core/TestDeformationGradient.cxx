@@ -23,10 +23,10 @@ int main()
   dg.MorphMethod = Method::DeformationGradient;
 
   // Rigid motion: every frame keeps S0's edge lengths.
-  for (StitchWeights w : { StitchWeights::Cotangent, StitchWeights::Area, StitchWeights::Uniform })
+  for (PoissonWeights w : { PoissonWeights::Cotangent, PoissonWeights::Area, PoissonWeights::Uniform })
   {
     MorphOptions options = dg;
-    options.Weighting = w;
+    options.PoissonWeighting = w;
     test::CheckRigidMotionKeepsLengths(horse, options, 1e-9,
       "DeformationGradient (weights " + std::to_string(static_cast<int>(w)) + ")");
   }
@@ -57,7 +57,7 @@ int main()
   for (bool unwrap : { true, false })
   {
     DeformationGradientMorph morph;
-    morph.Setup(topo, tube200.Source, tube200.Target, StitchWeights::Cotangent, unwrap);
+    morph.Setup(topo, tube200.Source, tube200.Target, PoissonWeights::Cotangent, unwrap);
     Points x = 0.5 * (tube200.Source + tube200.Target); // Evaluate starts from the linear blend
     morph.Evaluate(topo, 0.5, x);
     const double rms = RmsAtHalf(topo, tube200.Source, tube200.Target, x);

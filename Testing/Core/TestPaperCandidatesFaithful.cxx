@@ -17,7 +17,7 @@ int main()
   core.Setup(a.X, b.X, a.Cells, options);
   const double diag = BoundingBoxDiagonal(core.Source());
   // The literal rule walks the same dual tree and shape-space segment.
-  const DualTree tree = DualTree::Build(core.Topology(), core.Source(), core.AlignedTarget(), options.Weights);
+  const DualTree tree = DualTree::Build(core.Topology(), core.Source(), core.AlignedTarget(), options.ArcWeighting);
   const ShapeSpaceSegment segment(core.Topology(), tree, core.Source(), core.AlignedTarget());
   const std::vector<int> third = ThirdPointIndices(core.Topology(), tree);
   for (double t : { 0.25, 0.5, 0.75 })

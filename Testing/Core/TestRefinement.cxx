@@ -46,7 +46,7 @@ int main()
     pair.Setup(horse.X, test::RigidlyMoved(horse.X), horse.Cells, options);
     const Eigen::VectorXd l0 = EdgeLengths(pair.Topology(), horse.X);
     DeformationGradientMorph start;
-    start.Setup(pair.Topology(), pair.Source(), pair.AlignedTarget(), StitchWeights::Uniform);
+    start.Setup(pair.Topology(), pair.Source(), pair.AlignedTarget(), PoissonWeights::Uniform);
     Points x = pair.Source();
     RefinementOptions refine;
     refine.Iterations = 10;

@@ -16,6 +16,7 @@ add_link_options(${sanitize})
 # is not instrumented): Eigen's SimplicialLDLT is the other supported solver.
 set(ISOMETRICMORPH_USE_CHOLMOD OFF CACHE BOOL "" FORCE)
 add_subdirectory("${root}/Filters/Core" core)
+add_subdirectory("${root}/Metrics" metrics)
 
 include("${root}/CMake/IsometricMorphTesting.cmake")
 
@@ -25,14 +26,10 @@ target_include_directories(FuzzCore PRIVATE "${root}/Testing/Core")
 isometricmorph_add_checked_test(NAME Sanitize.FuzzCore EXPECT "defects refused naming the defect, 0 failures"
   COMMAND "$<TARGET_FILE:FuzzCore>" 4000 1)
 
-foreach (test IN ITEMS TestDeformationGradient TestEndpoints TestPaperCandidatesFaithful
-    TestPolygonExactness TestRefinement
-    TestRigidMotion TestSkeletonSynthetic TestSlerp TestTreePlacement)
-  add_executable(${test} "${root}/Testing/Core/${test}.cxx")
-  target_link_libraries(${test} PRIVATE IsometricMorphCore)
-  target_include_directories(${test} PRIVATE "${root}/Testing/Core")
-  target_compile_definitions(${test} PRIVATE ISOMETRICMORPH_DATA_DIR="${root}/Data")
-  add_test(NAME Sanitize.${test} COMMAND ${test})
+set(sanitized_tests ${ISOMETRICMORPH_CORE_TESTS})
+list(REMOVE_ITEM sanitized_tests TestRealDataQuality) # minutes under the sanitizers; the main build runs it
+foreach (test IN LISTS sanitized_tests)
+  isometricmorph_add_core_test(Sanitize ${test})
 endforeach ()
 
 # The CHOLMOD build's own back-substitution, instrumented on its own: it
@@ -43,7 +40,7 @@ find_library(CHOLMOD_LIBRARY cholmod)
 if (CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)
   add_executable(TestSupernodalSolve "${root}/Testing/Core/TestSupernodalSolve.cxx"
     "${root}/Filters/Core/SupernodalSolve.cxx" "${root}/Filters/Core/MeshTopology.cxx")
-  target_include_directories(TestSupernodalSolve PRIVATE "${root}/Filters/Core" "${root}/Testing/Core"
+  target_include_directories(TestSupernodalSolve PRIVATE "${root}/Filters/Core" "${root}/Testing/Core" "${root}/Metrics"
     "${CHOLMOD_INCLUDE_DIR}")
   target_link_libraries(TestSupernodalSolve PRIVATE Eigen3::Eigen Boost::headers "${CHOLMOD_LIBRARY}")
   target_compile_definitions(TestSupernodalSolve PRIVATE ISOMETRICMORPH_DATA_DIR="${root}/Data")

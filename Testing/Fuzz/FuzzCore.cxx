@@ -48,11 +48,11 @@ MorphOptions RandomOptions(std::mt19937& rng)
                                     : Method::ShapeSpace;
   options.MorphReconstruction = method == 4 ? Reconstruction::Paper : Reconstruction::LeastSquares;
   options.Align = fuzz::Uniform(rng, 0, 3) != 0;
-  options.Weights = fuzz::Uniform(rng, 0, 1) ? DualTree::ArcWeights::Uniform : DualTree::ArcWeights::DihedralChange;
+  options.ArcWeighting = fuzz::Uniform(rng, 0, 1) ? DualTree::ArcWeights::Uniform : DualTree::ArcWeights::DihedralChange;
   const int weighting = fuzz::Uniform(rng, 0, 2);
-  options.Weighting = weighting == 0 ? StitchWeights::Uniform
-    : weighting == 1                 ? StitchWeights::Area
-                                     : StitchWeights::Cotangent;
+  options.PoissonWeighting = weighting == 0 ? PoissonWeights::Uniform
+    : weighting == 1                 ? PoissonWeights::Area
+                                     : PoissonWeights::Cotangent;
   options.Refinement.Iterations = fuzz::Uniform(rng, 0, 3);
   options.Refinement.NormalWeight = fuzz::Uniform(rng, 0, 1) ? 0.1 : 0.0;
   options.CandidateBudget = 2048;

@@ -1,8 +1,14 @@
 # The real ParaView GUI under Xvfb: the XML event script is played by
 # ParaView's test utility (Qt testing), which compares the render view with
 # the baseline at the end.
-find_program(PARAVIEW_EXECUTABLE paraview REQUIRED)
-get_filename_component(isometricmorph_plugin_dir "${ISOMETRICMORPH_PLUGIN_PATH}" DIRECTORY)
+if (NOT TARGET ParaView::paraview)
+  foreach (test IN ITEMS GUI.TestGUIMorph GUI.mismatch-is-caught)
+    isometricmorph_add_skipped_test(${test} "this ParaView has no GUI (paraview) to test")
+  endforeach ()
+  return ()
+endif ()
+set(PARAVIEW_EXECUTABLE "$<TARGET_FILE:ParaView::paraview>")
+set(isometricmorph_plugin_dir "$<TARGET_FILE_DIR:IsometricMorph>")
 
 # The event script, stepping the animation `steps` frames with the VCR toolbar.
 function(isometricmorph_gui_script file steps)

@@ -1,5 +1,13 @@
-# pvpython tests of the plugin.
-find_program(PVPYTHON_EXECUTABLE pvpython REQUIRED)
+# pvpython tests of the plugin, where this ParaView has pvpython.
+set(python_tests Python.TestPluginTime Python.TestPluginImage Python.mismatch-is-caught Demo.demo_render
+  Demo.demo_skeleton)
+if (NOT TARGET ParaView::pvpython)
+  foreach (test IN LISTS python_tests)
+    isometricmorph_add_skipped_test(${test} "this ParaView has no pvpython (built without Python)")
+  endforeach ()
+  return ()
+endif ()
+set(PVPYTHON_EXECUTABLE "$<TARGET_FILE:ParaView::pvpython>")
 add_test(NAME Python.TestPluginTime
   COMMAND "${PVPYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginTime.py"
           "${ISOMETRICMORPH_PLUGIN_PATH}" "${ISOMETRICMORPH_DATA_DIR}")

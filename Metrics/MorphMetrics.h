@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The measures of SPEC.md by which a morph is judged: length fidelity
+// The measures by which a morph is judged (Documentation/metrics.md): length fidelity
 // against the interpolated lengths, Q/Q* over a sampled morph, normal
 // fidelity against the SLERP of the normals, area and volume drift,
 // endpoint error and progress.
@@ -26,7 +26,7 @@ struct FrameMetrics
 FrameMetrics MeasureFrame(
   const MeshTopology& topo, const Points& x0, const Points& x1, const Points& x, double t);
 
-/// Q / Q* over frames sampled at increasing t from 0 to 1 (SPEC.md, "Most isometric").
+/// Q / Q* over frames sampled at increasing t from 0 to 1 (Documentation/metrics.md).
 double IsometryRatio(const MeshTopology& topo, const std::vector<Points>& frames);
 
 /// Max distance of x to reference over the bounding-box diagonal of reference.
