@@ -58,10 +58,16 @@ install(FILES
   "${CMAKE_BINARY_DIR}/${isometricmorph_cmake_destination}/IsometricMorphConfigVersion.cmake"
   DESTINATION "${isometricmorph_cmake_destination}")
 
-# The ParaView plugin. paraview_plugin_build adds the folder that holds
-# paraview.plugin, which therefore cannot be the source root.
+# The ParaView plugin, declared by paraview.plugin beside this file.
+# paraview_plugin_build adds the folder that holds the scanned file as a
+# subdirectory, so the root's own file cannot be scanned in place: a copy in
+# the build tree is scanned, beside a CMakeLists.txt that adds Plugin/.
+set(isometricmorph_plugin_scan_dir "${CMAKE_BINARY_DIR}/plugin-scan")
+configure_file(paraview.plugin "${isometricmorph_plugin_scan_dir}/paraview.plugin" COPYONLY)
+file(WRITE "${isometricmorph_plugin_scan_dir}/CMakeLists.txt"
+  "add_subdirectory(\"${CMAKE_CURRENT_SOURCE_DIR}/Plugin\" \"${isometricmorph_plugin_scan_dir}/Plugin\")\n")
 paraview_plugin_scan(
-  PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
+  PLUGIN_FILES "${isometricmorph_plugin_scan_dir}/paraview.plugin"
   PROVIDES_PLUGINS isometricmorph_plugins
   ENABLE_BY_DEFAULT ON)
 paraview_plugin_build(

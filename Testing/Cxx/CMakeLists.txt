@@ -33,12 +33,17 @@ isometricmorph_add_checked_test(NAME Example.MorphPLY EXPECT "wrote 5 frames"
 
 # Install the project into the build tree, then configure and build an
 # outside CMake project against that install and run it.
-isometricmorph_add_checked_test(NAME Install.OutsideProject EXPECT "outside project morphed 8431 points"
+set(install_proof "outside project morphed 8431 points")
+if (TARGET ParaView::pvpython)
+  string(APPEND install_proof ".*installed plugin morphed 1515 points")
+endif ()
+isometricmorph_add_checked_test(NAME Install.OutsideProject EXPECT "${install_proof}"
   COMMAND "${CMAKE_COMMAND}"
     -DBUILD_DIR=${PROJECT_BINARY_DIR}
     -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/Install
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/Install
     -DVTK_DIR=${VTK_DIR}
     "-DGENERATOR=${CMAKE_GENERATOR}" "-DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}"
+    "-DPVPYTHON=$<$<TARGET_EXISTS:ParaView::pvpython>:$<TARGET_FILE:ParaView::pvpython>>"
     -DDATA_DIR=${ISOMETRICMORPH_DATA_DIR}
     -P "${CMAKE_CURRENT_SOURCE_DIR}/Install/RunInstallTest.cmake")

@@ -25,3 +25,8 @@ run("${CMAKE_COMMAND}" -S "${SOURCE_DIR}" -B "${WORK_DIR}/build" -G "${GENERATOR
   "-DIsometricMorph_DIR=${prefix}/lib/cmake/IsometricMorph" "-DVTK_DIR=${VTK_DIR}")
 run("${CMAKE_COMMAND}" --build "${WORK_DIR}/build")
 run("${WORK_DIR}/build/MorphUser" "${DATA_DIR}/horse-gallop-0001.ply" "${DATA_DIR}/horse-gallop-0020.ply")
+# The installed plugin loads in ParaView and morphs, where there is pvpython.
+if (PVPYTHON)
+  run("${PVPYTHON}" "${SOURCE_DIR}/LoadInstalledPlugin.py"
+    "${prefix}/lib/paraview-5.11/plugins/IsometricMorph/IsometricMorph.so" "${DATA_DIR}")
+endif ()
