@@ -6,33 +6,54 @@
  * vtkIsometricMorph takes two poses of the same triangle mesh (same number of
  * points, same triangles in the same order; point i of one corresponds to
  * point i of the other) and produces the in-between pose S(t) for a morph
- * parameter t in [0, 1], following Wuhrer, Bose, Shu, O'Rourke and Brunton,
- * "Morphing of Triangular Meshes in Shape Space". The target is first aligned
- * rigidly onto the source (optional); both poses are encoded in shape space
- * (a root point, a root edge direction, every edge length and every triangle
- * normal), interpolated there (lengths linearly, directions by SLERP) and a
- * mesh is reconstructed from the interpolated point along the minimum
- * spanning tree of the dual graph, weighted by the change of dihedral angle.
+ * parameter t in [0, 1], moving as isometrically as possible, after Wuhrer,
+ * Bose, Shu, O'Rourke and Brunton, "Morphing of Triangular Meshes in Shape
+ * Space". The target is first aligned rigidly onto the source (optional).
+ *
+ * Methods (Method):
+ * - REFINED (default): the deformation-gradient frame (below), refined by
+ *   RefinementIterations as-rigid-as-possible local/global iterations toward
+ *   the triangles whose edge lengths are the linearly interpolated ones (the
+ *   shape space's lengths), optionally pulling each triangle's plane toward
+ *   the SLERP of its normals (NormalWeight). Its solves weigh every edge
+ *   alike. Where the dual graph is a tree (a triangulated polygon) it starts
+ *   from the exact shape-space morph instead.
+ * - SHAPE_SPACE: the paper's morph. Both poses are encoded in shape space
+ *   (a root point, a root edge direction, every edge length and every
+ *   triangle normal), interpolated there (lengths linearly, directions by
+ *   SLERP), and a mesh is rebuilt along the minimum spanning tree of the
+ *   dual graph weighted by the change of dihedral angle (ArcWeights), by
+ *   least-squares stitching of every triangle's placement or by the paper's
+ *   candidate averaging (Reconstruction).
+ * - DEFORMATION_GRADIENT: Xu et al. 2005, each triangle's rotation
+ *   interpolated from the identity and its stretch linearly, the points by
+ *   one Poisson solve (StitchingWeights).
+ * - LINEAR: the linear blend of the aligned poses (the Temporal
+ *   Interpolator's), for comparison.
  *
  * Skeletons (Section 4 of the paper) are morphed too: polydata whose cells
  * are lines or polylines forming a tree or a forest of joints. Each tree's
  * root is RootPoint when it lies in that tree, else the tree's
  * lowest-numbered point; the root moves linearly, every bone keeps its
  * linearly interpolated length and its direction away from the root turns
- * by SLERP, so the result is exact. Vertex cells may accompany the lines.
+ * by SLERP, so the result is exact (LINEAR blends instead). Vertex cells may
+ * accompany the lines.
  *
  * Input port 0 ("Input") is the source pose, input port 1 ("Target") the
  * target pose. The output has the source's cells, point order, point and cell
- * data, with the points at S(t) and two extra arrays:
+ * data, with the points at S(t) (the source's normals dropped) and:
  * - cell array "EdgeLengthDeviation": the largest relative deviation of the
- *   triangle's edge lengths from the interpolated lengths (0 where the morph
- *   is exactly isometric to the interpolation);
+ *   cell's edge (or bone) lengths from the interpolated lengths (0 where the
+ *   morph is exactly isometric to the interpolation, and for vertex cells);
  * - point array "ReconstructionSpread": how far the point's candidates
  *   (Paper) or its triangle copies (LeastSquares) lie, as an RMS distance,
- *   from the point's final position (0 where all paths agree).
- * Field data "MorphTime" holds t; for the Paper reconstruction
- * "MaxCandidatesPerPoint" and "TotalCandidates" hold the literal candidate
- * counts of the paper's rule.
+ *   from the point's final position (0 for the other methods);
+ * - field data "MorphTime" (t), and what the method counted in the frame:
+ *   "ClampedPlacements" (triangles placed along the dual tree whose height
+ *   had to be clamped to 0; SHAPE_SPACE, and REFINED on polygons) and, for
+ *   the Paper reconstruction, "MaxCandidatesPerPoint" and "TotalCandidates"
+ *   (the literal counts of the paper's rule), "StoredCandidates" and
+ *   "CandidatesMerged" (1 when CandidateBudget forced merging).
  *
  * Time: the filter reports TIME_STEPS (NumberOfTimeSteps values evenly spaced
  * on [0, 1]) and TIME_RANGE [0, 1], so ParaView's animation plays the morph.
@@ -143,7 +164,7 @@ public:
   /**
    * Number of time steps reported (evenly spaced on [0, 1]). Default 21.
    */
-  vtkSetClampMacro(NumberOfTimeSteps, int, 2, 100000);
+  vtkSetClampMacro(NumberOfTimeSteps, int, 2, 10000);
   vtkGetMacro(NumberOfTimeSteps, int);
   ///@}
 
@@ -179,7 +200,7 @@ public:
    * rotation fit per triangle and one back-substitution). Default 5, chosen
    * from the benchmark's quality/time curve.
    */
-  vtkSetClampMacro(RefinementIterations, int, 0, 1000);
+  vtkSetClampMacro(RefinementIterations, int, 0, 100);
   vtkGetMacro(RefinementIterations, int);
   ///@}
 
@@ -189,7 +210,7 @@ public:
    * SLERP of its two normals. 0 (default) fits lengths best; 0.1 keeps
    * normals closer to their interpolation for a little length accuracy.
    */
-  vtkSetClampMacro(NormalWeight, double, 0.0, 10.0);
+  vtkSetClampMacro(NormalWeight, double, 0.0, 1.0);
   vtkGetMacro(NormalWeight, double);
   ///@}
 

@@ -8,14 +8,22 @@
         short_help="Isometric morph of two poses.">
         Isometric Morph produces the in-between pose S(t) of two poses of
         the same triangle mesh (same points, same triangles in the same
-        order), following Wuhrer et al., "Morphing of Triangular Meshes in
-        Shape Space". The target is aligned rigidly onto the source, both
-        poses are encoded in shape space (edge lengths, triangle normals, a
-        root point and direction), interpolated there and rebuilt along the
-        minimum spanning tree of the dual graph. The filter reports time
-        steps on [0, 1]: play the animation to play the morph. The output
-        carries the cell array EdgeLengthDeviation and the point array
-        ReconstructionSpread, which show where the morph is not isometric.
+        order) or skeleton, moving as isometrically as possible, after
+        Wuhrer et al., "Morphing of Triangular Meshes in Shape Space". The
+        target is aligned rigidly onto the source. The default method,
+        Refined, starts from the deformation-gradient morph and refines it
+        toward triangles whose edge lengths are the linearly interpolated
+        ones; ShapeSpace is the paper's own morph, Linear the plain blend.
+        Skeletons (line cells) are morphed exactly in the paper's skeleton
+        shape space. The filter reports time steps on [0, 1]: play the
+        animation to play the morph. The output is the source with its
+        points at S(t), the cell array EdgeLengthDeviation (each cell's
+        largest relative deviation from the interpolated lengths), the point
+        array ReconstructionSpread (how far a point's copies or candidates
+        disagree, ShapeSpace only) and field data: MorphTime, and what the
+        method counted (ClampedPlacements; for the Paper reconstruction
+        MaxCandidatesPerPoint, TotalCandidates, StoredCandidates and
+        CandidatesMerged).
       </Documentation>
 
       <!-- Input ports: the source pose and the target pose. -->
@@ -59,7 +67,8 @@
           Refined (default): the deformation-gradient frame refined by a few
           as-rigid-as-possible iterations toward triangles with the shape
           space's interpolated edge lengths; the most isometric method on
-          every measured pair.
+          every measured pair. Its solves weigh every edge alike
+          (StitchingWeights applies to DeformationGradient only).
           ShapeSpace: the paper's shape-space morph (see Reconstruction).
           Linear: the linear blend of the aligned point coordinates, for
           comparison (what the Temporal Interpolator does; it shrinks parts
@@ -107,8 +116,8 @@
                                    property="Method" value="2"/>
         </Hints>
         <Documentation>
-          DeformationGradient only: how each triangle's edges weigh in the
-          Poisson solve. Cotangent (default) is the Poisson energy itself and
+          DeformationGradient only (Refined always weighs every edge alike):
+          how each triangle's edges weigh in the Poisson solve. Cotangent (default) is the Poisson energy itself and
           gives the smallest worst-case errors; Area and Uniform are simpler.
         </Documentation>
       </IntVectorProperty>
@@ -142,7 +151,7 @@
       </IntVectorProperty>
       <IntVectorProperty name="NumberOfTimeSteps" command="SetNumberOfTimeSteps"
                          number_of_elements="1" default_values="21">
-        <IntRangeDomain name="range" min="2" max="1000"/>
+        <IntRangeDomain name="range" min="2" max="10000"/>
         <Documentation>
           Number of time steps reported to the animation, evenly spaced on
           [0, 1]. Any time in between can still be requested.

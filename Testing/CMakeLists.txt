@@ -26,6 +26,13 @@ isometricmorph_add_checked_test(NAME Core.IncludeLayers EXPECT "include layers: 
   COMMAND "${SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/Layers/check_layers.py"
     "${PROJECT_SOURCE_DIR}/Filters/Core" --compare "${PROJECT_SOURCE_DIR}/Documentation/includes.md")
 
+# The filter's settings have one definition: XML ranges equal the C++
+# clamps, and PrintSelf names every setting.
+isometricmorph_add_checked_test(NAME Filter.SettingsAgree EXPECT "settings: [0-9]+ properties checked, 0 problems"
+  COMMAND "${SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/Layers/check_settings.py"
+    "${PROJECT_SOURCE_DIR}/Plugin/IsometricMorph.xml" "${PROJECT_SOURCE_DIR}/Filters/vtkIsometricMorph.h"
+    "${PROJECT_SOURCE_DIR}/Filters/vtkIsometricMorph.cxx")
+
 add_subdirectory(Cxx)
 add_subdirectory(Python)
 add_subdirectory(Rendering)

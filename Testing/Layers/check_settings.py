@@ -1,0 +1,72 @@
+#!/usr/bin/python3
+"""Checks that the filter's settings have one definition: every property of
+the ParaView XML has a setter in vtkIsometricMorph.h whose clamp equals the
+XML's range (or, for an enumeration, spans exactly its entries' values), and
+PrintSelf prints it by name.
+
+    check_settings.py <Plugin/IsometricMorph.xml> <Filters/vtkIsometricMorph.h> <Filters/vtkIsometricMorph.cxx>
+"""
+import re
+import sys
+import xml.etree.ElementTree as ET
+
+
+def constants(header):
+    """The enumerators of the header's enums, by name."""
+    values = {"VTK_ID_MAX": None, "SINGLE_PRECISION": 0, "DOUBLE_PRECISION": 1, "DEFAULT_PRECISION": 2}
+    for name, value in re.findall(r"^\s*([A-Z_]+)\s*=\s*(\d+)", header, re.M):
+        values[name] = int(value)
+    return values
+
+
+def number(text, names):
+    text = text.strip()
+    if text in names:
+        return names[text]
+    return float(text)
+
+
+def main(xml_path, header_path, source_path):
+    header = open(header_path).read()
+    source = open(source_path).read()
+    names = constants(header)
+    clamps = {m[0]: (number(m[1], names), number(m[2], names)) for m in
+              re.findall(r"vtkSetClampMacro\((\w+),\s*\w+,\s*(-?[\w.]+),\s*(-?[\w.]+)\)", header)}
+    plain = set(re.findall(r"vtkSetMacro\((\w+),", header))
+    printed = set(re.findall(r'os << indent << "(\w+): "', source))
+    problems, checked = [], 0
+    for prop in ET.parse(xml_path).getroot().iter():
+        if not prop.tag.endswith("VectorProperty") or prop.get("information_only") == "1":
+            continue
+        name = prop.get("name")
+        checked += 1
+        if name not in printed:
+            problems.append("%s is not printed by PrintSelf" % name)
+        rng = prop.find("IntRangeDomain")
+        rng = rng if rng is not None else prop.find("DoubleRangeDomain")
+        enum = prop.find("EnumerationDomain")
+        if name in plain and prop.find("BooleanDomain") is not None:
+            continue
+        if name not in clamps:
+            problems.append("%s has no vtkSetClampMacro in the header" % name)
+            continue
+        lo, hi = clamps[name]
+        if enum is not None:
+            values = sorted(int(e.get("value")) for e in enum.findall("Entry"))
+            if values != list(range(int(lo), int(hi) + 1)):
+                problems.append("%s: the XML offers %s, the header clamps to %s..%s" % (name, values, lo, hi))
+        elif rng is not None:
+            xlo = float(rng.get("min")) if rng.get("min") is not None else None
+            xhi = float(rng.get("max")) if rng.get("max") is not None else None
+            if xlo != lo or xhi != hi:
+                problems.append("%s: the XML's range is %s..%s, the header's clamp %s..%s" % (name, xlo, xhi, lo, hi))
+        else:
+            problems.append("%s: the header clamps it but the XML gives no range" % name)
+    for p in problems:
+        print("setting problem:", p)
+    print("settings: %d properties checked, %d problems" % (checked, len(problems)))
+    return 1 if problems else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(*sys.argv[1:4]))
