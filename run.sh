@@ -73,7 +73,7 @@ demo() {
   xvfb pvpython Examples/demo_render.py "$(plugin)" Data "$out"
   echo "== skeleton morph, walk frame 0 to 240 (pvpython and the plugin)"
   xvfb pvpython Examples/demo_skeleton.py "$(plugin)" Data "$out"
-  echo "== metrics (SPEC.md), shape space vs linear blend (and the other methods, the default Refined last)"
+  echo "== metrics (Documentation/metrics.md), shape space vs linear blend (and the other methods, the default Refined last)"
   for method in Linear LeastSquares DeformationGradient Paper Refined; do
     "$BUILD/bin/MorphBenchmark" --mesh horse Data/horse-gallop-0001.ply Data/horse-gallop-0020.ply \
       --method "$method" --frames 20 --csv "$out/metrics.csv"

@@ -2,7 +2,7 @@
 // Measures one method on one pose pair as users get it (vtkIsometricMorph in
 // a VTK pipeline), in a process of its own so that its peak memory is its
 // own: setup time, time per frame (median over frames spread over t), peak
-// memory, the metrics of SPEC.md at t = 0.25, 0.5, 0.75 and Q/Q* over 11
+// memory, the metrics of Documentation/metrics.md at t = 0.25, 0.5, 0.75 and Q/Q* over 11
 // frames; and, for scale, the bare vtkPolyDataNormals pass on the same mesh
 // with the same vtkSMPTools backend. Prints one line and appends a CSV row.
 // --timing-only skips the metrics and writes only the times (the rows of

@@ -293,6 +293,34 @@ imorph::MorphOptions OptionsOf(vtkIsometricMorph* filter)
   return options;
 }
 
+// What makes a request impossible before the poses are read: a missing or
+// empty pose, a time that is not finite; "" when there is nothing.
+std::string RequestProblem(vtkPolyData* source, vtkPolyData* target, double t)
+{
+  std::ostringstream msg;
+  if (!source || !target)
+  {
+    msg << PortName(source ? 1 : 0) << " is missing: connect both the source pose (Input) and the target "
+        << "pose (Target)";
+    return msg.str();
+  }
+  for (int port = 0; port < 2; ++port)
+  {
+    vtkPolyData* pose = port == 0 ? source : target;
+    if (pose->GetNumberOfPoints() == 0 || pose->GetNumberOfCells() == 0)
+    {
+      msg << PortName(port) << " is empty (" << pose->GetNumberOfPoints() << " points, "
+          << pose->GetNumberOfCells() << " cells)";
+      return msg.str();
+    }
+  }
+  if (!std::isfinite(t))
+  {
+    msg << "the requested time " << t << " is not finite; the morph parameter must be a number in [0, 1]";
+  }
+  return msg.str();
+}
+
 // The two poses' cells, checked to be one mesh (as many points, the same
 // cells); InputError naming the ports otherwise.
 imorph::MorphCells PoseCells(vtkPolyData* source, vtkPolyData* target)
@@ -375,29 +403,13 @@ int vtkIsometricMorph::RequestData(vtkInformation* vtkNotUsed(request),
   vtkPolyData* output = vtkPolyData::GetData(outInfo);
   // Every error path below leaves the output empty, never half-made.
   output->Initialize();
-  if (!source || !target)
-  {
-    vtkErrorMacro(<< PortName(source ? 1 : 0) << " is missing: connect both the source pose "
-                  << "(Input) and the target pose (Target)");
-    return 1;
-  }
-  for (int port = 0; port < 2; ++port)
-  {
-    vtkPolyData* pose = port == 0 ? source : target;
-    if (pose->GetNumberOfPoints() == 0 || pose->GetNumberOfCells() == 0)
-    {
-      vtkErrorMacro(<< PortName(port) << " is empty (" << pose->GetNumberOfPoints() << " points, "
-                    << pose->GetNumberOfCells() << " cells)");
-      return 1;
-    }
-  }
   const double t = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())
     ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())
     : this->MorphTime;
-  if (!std::isfinite(t))
+  const std::string problem = RequestProblem(source, target, t);
+  if (!problem.empty())
   {
-    vtkErrorMacro(<< "the requested time " << t << " is not finite; the morph parameter must be a"
-                  << " number in [0, 1]");
+    vtkErrorMacro(<< problem);
     return 1;
   }
 
