@@ -285,7 +285,7 @@ imorph::MorphOptions OptionsOf(vtkIsometricMorph* filter)
   options.MorphMethod = static_cast<imorph::Method>(filter->GetMethod());
   options.MorphReconstruction = static_cast<imorph::Reconstruction>(filter->GetReconstruction());
   options.ArcWeighting = static_cast<imorph::DualTree::ArcWeights>(filter->GetArcWeights());
-  options.PoissonWeighting = static_cast<imorph::PoissonWeights>(filter->GetStitchingWeights());
+  options.GradientWeighting = static_cast<imorph::PoissonWeights>(filter->GetStitchingWeights());
   options.CandidateBudget = static_cast<size_t>(filter->GetCandidateBudget());
   options.Refinement.Iterations = filter->GetRefinementIterations();
   options.Refinement.NormalWeight = filter->GetNormalWeight();

@@ -164,7 +164,7 @@ public:
   /**
    * Number of time steps reported (evenly spaced on [0, 1]). Default 21.
    */
-  vtkSetClampMacro(NumberOfTimeSteps, int, 2, 10000);
+  vtkSetClampMacro(NumberOfTimeSteps, int, 2, 100000);
   vtkGetMacro(NumberOfTimeSteps, int);
   ///@}
 
@@ -200,7 +200,7 @@ public:
    * rotation fit per triangle and one back-substitution). Default 5, chosen
    * from the benchmark's quality/time curve.
    */
-  vtkSetClampMacro(RefinementIterations, int, 0, 100);
+  vtkSetClampMacro(RefinementIterations, int, 0, 1000);
   vtkGetMacro(RefinementIterations, int);
   ///@}
 
@@ -210,7 +210,7 @@ public:
    * SLERP of its two normals. 0 (default) fits lengths best; 0.1 keeps
    * normals closer to their interpolation for a little length accuracy.
    */
-  vtkSetClampMacro(NormalWeight, double, 0.0, 1.0);
+  vtkSetClampMacro(NormalWeight, double, 0.0, 10.0);
   vtkGetMacro(NormalWeight, double);
   ///@}
 

@@ -80,7 +80,7 @@
       </IntVectorProperty>
       <IntVectorProperty name="RefinementIterations" command="SetRefinementIterations"
                          number_of_elements="1" default_values="5">
-        <IntRangeDomain name="range" min="0" max="100"/>
+        <IntRangeDomain name="range" min="0" max="1000"/>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                    property="Method" value="3"/>
@@ -93,7 +93,7 @@
       </IntVectorProperty>
       <DoubleVectorProperty name="NormalWeight" command="SetNormalWeight"
                             number_of_elements="1" default_values="0">
-        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <DoubleRangeDomain name="range" min="0" max="10"/>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                    property="Method" value="3"/>
@@ -151,7 +151,7 @@
       </IntVectorProperty>
       <IntVectorProperty name="NumberOfTimeSteps" command="SetNumberOfTimeSteps"
                          number_of_elements="1" default_values="21">
-        <IntRangeDomain name="range" min="2" max="10000"/>
+        <IntRangeDomain name="range" min="2" max="100000"/>
         <Documentation>
           Number of time steps reported to the animation, evenly spaced on
           [0, 1]. Any time in between can still be requested.
@@ -173,7 +173,8 @@
           <Entry value="1" text="Uniform"/>
         </EnumerationDomain>
         <Documentation>
-          Weights of the dual-graph arcs for the spanning tree: the change of
+          ShapeSpace (and Refined on triangulated polygons) only. Weights of
+          the dual-graph arcs for the spanning tree: the change of
           dihedral angle between the poses (the paper; the tree follows the
           rigid parts) or uniform (for comparison only).
         </Documentation>

@@ -30,8 +30,8 @@ target_compile_features(IsometricMorphCore PUBLIC cxx_std_17)
 set_target_properties(IsometricMorphCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # CHOLMOD (SuiteSparse) for the sparse Cholesky factorisation when present:
-# factorised by CHOLMOD, back-substituted by SupernodalSolve.cxx; measured
-# faster than Eigen's SimplicialLDLT at every size (see the benchmark report).
+# factorised by CHOLMOD, back-substituted by SupernodalSolve.cxx (the
+# benchmark report compares it with Eigen's SimplicialLDLT, the fallback).
 option(ISOMETRICMORPH_USE_CHOLMOD "Use SuiteSparse CHOLMOD for the sparse factorisation" ON)
 set(ISOMETRICMORPH_HAVE_CHOLMOD_BUILD OFF CACHE INTERNAL "")
 if (ISOMETRICMORPH_USE_CHOLMOD)

@@ -18,6 +18,7 @@ public:
   {
   }
   void Setup(const PosePair& poses, const ProgressCallback& progress) override;
+  /// Statistics: ClampedPlacements, always 0.
   void Evaluate(double t, MorphFrame& frame, const ProgressCallback& progress) override;
 
 private:

@@ -67,7 +67,7 @@ std::unique_ptr<MorphMethod> MakeMorphMethod(const MorphOptions& options, bool s
   switch (options.MorphMethod)
   {
     case Method::DeformationGradient:
-      return std::make_unique<DeformationGradientMethod>(options.PoissonWeighting);
+      return std::make_unique<DeformationGradientMethod>(options.GradientWeighting);
     case Method::Refined:
       return std::make_unique<RefinedMethod>(options.Refinement, options.ArcWeighting);
     case Method::ShapeSpace:

@@ -34,6 +34,11 @@ std::unique_ptr<MorphMethod> MakeMorphMethod(const MorphOptions& options, bool s
 class IsometricMorphCore
 {
 public:
+  IsometricMorphCore() = default;
+  // The method it holds points into its topology: it stays where it was made.
+  IsometricMorphCore(const IsometricMorphCore&) = delete;
+  IsometricMorphCore& operator=(const IsometricMorphCore&) = delete;
+
   /// Throws InputError naming the problem; the object is then empty.
   void Setup(const Points& source, const Points& target, const MorphCells& cells,
     const MorphOptions& options, const ProgressCallback& progress = {});

@@ -12,8 +12,12 @@ class LinearMethod : public MorphMethod
 {
 public:
   void Setup(const PosePair&, const ProgressCallback&) override {}
-  /// The blend is what the frame holds on entry: nothing to do.
-  void Evaluate(double, MorphFrame&, const ProgressCallback&) override {}
+  /// The blend is what the frame holds on entry; nothing is placed, so
+  /// nothing is clamped (ClampedPlacements 0).
+  void Evaluate(double, MorphFrame& frame, const ProgressCallback&) override
+  {
+    frame.Statistics.emplace_back("ClampedPlacements", 0.0);
+  }
 };
 }
 

@@ -36,7 +36,7 @@ struct MorphOptions
   /// before nearby candidates are merged; see PaperReconstruction.
   size_t CandidateBudget = PaperReconstruction::DefaultBudget;
   /// `DeformationGradient`: weights of the Poisson stitching.
-  PoissonWeights PoissonWeighting = PoissonWeights::Cotangent;
+  PoissonWeights GradientWeighting = PoissonWeights::Cotangent;
   /// `Refined`: iterations, normal pull and threads of the refinement.
   RefinementOptions Refinement;
   /// Skeletons: the joint each tree is rooted at where it lies in that tree
@@ -49,7 +49,7 @@ inline bool operator==(const MorphOptions& a, const MorphOptions& b)
 {
   return a.Align == b.Align && a.MorphMethod == b.MorphMethod &&
     a.MorphReconstruction == b.MorphReconstruction && a.ArcWeighting == b.ArcWeighting &&
-    a.CandidateBudget == b.CandidateBudget && a.PoissonWeighting == b.PoissonWeighting &&
+    a.CandidateBudget == b.CandidateBudget && a.GradientWeighting == b.GradientWeighting &&
     a.Refinement.Iterations == b.Refinement.Iterations &&
     a.Refinement.NormalWeight == b.Refinement.NormalWeight &&
     a.Refinement.Threads == b.Refinement.Threads && a.Refinement.PoissonWeighting == b.Refinement.PoissonWeighting &&

@@ -37,6 +37,7 @@ void RefinedMethod::Evaluate(double t, MorphFrame& frame, const ProgressCallback
   else
   {
     this->Gradient.Evaluate(*this->Topology, t, frame.Positions); // starts from the linear blend
+    frame.Statistics.emplace_back("ClampedPlacements", 0.0);     // no triangle is placed
   }
   ReportProgress(progress, 0.4);
   RefineTowardShapeSpace(*this->Topology, this->Gradient, s.Lengths, s.Normals, t, this->Options, frame.Positions);

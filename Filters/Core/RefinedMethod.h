@@ -26,7 +26,7 @@ public:
   {
   }
   void Setup(const PosePair& poses, const ProgressCallback& progress) override;
-  /// Statistics, from the exact shape space only: ClampedPlacements.
+  /// Statistics: ClampedPlacements (0 unless it starts from the exact shape space).
   void Evaluate(double t, MorphFrame& frame, const ProgressCallback& progress) override;
 
 private:

@@ -12,5 +12,6 @@ void SkeletonMethod::Setup(const PosePair& poses, const ProgressCallback&)
 void SkeletonMethod::Evaluate(double t, MorphFrame& frame, const ProgressCallback&)
 {
   frame.Positions = this->Skeleton.Evaluate(t);
+  frame.Statistics.emplace_back("ClampedPlacements", 0.0); // bones are never clamped
 }
 }

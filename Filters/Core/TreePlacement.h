@@ -25,6 +25,11 @@ struct TriangleSoup
 /// root edge). Computed once per input.
 std::vector<int> ThirdPointIndices(const MeshTopology& topo, const DualTree& tree);
 
+/// The points, per connected piece of the vertex graph, to anchor: the root
+/// point of the lowest-numbered dual component in each piece, or the point
+/// itself when it is in no triangle.
+std::vector<bool> ChooseAnchors(const MeshTopology& topo, const DualTree& tree);
+
 /// The depth-first walk of the dual tree resolved once per input into one
 /// record per triangle, in walk order: which soup columns to copy from the
 /// parent, which to write, which lengths to read. A frame then streams
@@ -37,10 +42,6 @@ std::vector<int> ThirdPointIndices(const MeshTopology& topo, const DualTree& tre
 /// subtree and the rest, which depend only on the path and on themselves.
 /// Every triangle is placed from the same parent copy either way, so the
 /// soup is the same on one thread as on two.
-/// The points, per connected piece of the vertex graph, to anchor: the root
-/// point of the lowest-numbered dual component in each piece, or the point
-/// itself when it is in no triangle.
-std::vector<bool> ChooseAnchors(const MeshTopology& topo, const DualTree& tree);
 
 class TreePlacementPlan
 {

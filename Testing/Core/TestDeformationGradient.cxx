@@ -26,7 +26,7 @@ int main()
   for (PoissonWeights w : { PoissonWeights::Cotangent, PoissonWeights::Area, PoissonWeights::Uniform })
   {
     MorphOptions options = dg;
-    options.PoissonWeighting = w;
+    options.GradientWeighting = w;
     test::CheckRigidMotionKeepsLengths(horse, options, 1e-9,
       "DeformationGradient (weights " + std::to_string(static_cast<int>(w)) + ")");
   }

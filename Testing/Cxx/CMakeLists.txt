@@ -46,4 +46,5 @@ isometricmorph_add_checked_test(NAME Install.OutsideProject EXPECT "${install_pr
     "-DGENERATOR=${CMAKE_GENERATOR}" "-DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}"
     "-DPVPYTHON=$<$<TARGET_EXISTS:ParaView::pvpython>:$<TARGET_FILE:ParaView::pvpython>>"
     -DDATA_DIR=${ISOMETRICMORPH_DATA_DIR}
+    "-DPLUGIN_SUBDIR=${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/IsometricMorph"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/Install/RunInstallTest.cmake")

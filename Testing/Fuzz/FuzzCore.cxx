@@ -50,7 +50,7 @@ MorphOptions RandomOptions(std::mt19937& rng)
   options.Align = fuzz::Uniform(rng, 0, 3) != 0;
   options.ArcWeighting = fuzz::Uniform(rng, 0, 1) ? DualTree::ArcWeights::Uniform : DualTree::ArcWeights::DihedralChange;
   const int weighting = fuzz::Uniform(rng, 0, 2);
-  options.PoissonWeighting = weighting == 0 ? PoissonWeights::Uniform
+  options.GradientWeighting = weighting == 0 ? PoissonWeights::Uniform
     : weighting == 1                 ? PoissonWeights::Area
                                      : PoissonWeights::Cotangent;
   options.Refinement.Iterations = fuzz::Uniform(rng, 0, 3);
@@ -119,17 +119,30 @@ int main(int argc, char* argv[])
     const fuzz::SkeletonCase c = fuzz::RandomSkeleton(rng);
     try
     {
-      SkeletonMorph morph;
-      morph.Setup(c.X0, c.X1, c.Bones, fuzz::Uniform(rng, 0, 1) != 0, c.RootPoint);
+      // Through the core, as the filter runs it: exact or linear, one cell per bone.
+      MorphCells cells;
+      cells.Bones = c.Bones;
+      MorphOptions options;
+      options.Align = fuzz::Uniform(rng, 0, 1) != 0;
+      options.MorphMethod = fuzz::Uniform(rng, 0, 3) == 0 ? Method::Linear : Method::Refined;
+      options.RootPoint = c.RootPoint;
+      IsometricMorphCore core;
+      core.Setup(c.X0, c.X1, cells, options);
       if (!c.Defect.empty())
       {
         skeletons.Fail(k, c.Hazard, "the defect was not refused: expected an error naming '" + c.Defect + "'");
         continue;
       }
-      const Points s = morph.Evaluate(fuzz::RandomTime(rng));
-      if (s.cols() != c.X0.cols() || !s.allFinite())
+      const MorphFrame f = core.Evaluate(fuzz::RandomTime(rng));
+      const double worst = f.CellLengthDeviation.size() ? f.CellLengthDeviation.maxCoeff() : 0.0;
+      if (f.Positions.cols() != c.X0.cols() || !f.Positions.allFinite() ||
+        f.CellLengthDeviation.size() != static_cast<Eigen::Index>(c.Bones.size()))
       {
         skeletons.Fail(k, c.Hazard, "non-finite or missing output");
+      }
+      else if (options.MorphMethod != Method::Linear && !(worst <= 1e-9))
+      {
+        skeletons.Fail(k, c.Hazard, "a bone is " + std::to_string(worst) + " off its interpolated length");
       }
       ++skeletons.Morphed;
     }
