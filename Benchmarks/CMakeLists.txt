@@ -9,7 +9,6 @@ vtk_module_autoinit(TARGETS MorphBenchmark MODULES VTK::IOPLY)
 # scaling rounds), its report written from its own CSVs: the benchmark cannot
 # silently break.
 if (BUILD_TESTING)
-  find_program(SYSTEM_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
   isometricmorph_add_checked_test(NAME Benchmark.Quick
     EXPECT "benchmark: 16 results parsed, 2 scaling rounds"
     COMMAND "${SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/benchmark.py" --quick

@@ -4,6 +4,10 @@
 set(_isometricmorph_run_checked "${CMAKE_CURRENT_LIST_DIR}/RunChecked.cmake")
 get_filename_component(_isometricmorph_root "${CMAKE_CURRENT_LIST_DIR}/.." ABSOLUTE)
 
+# The Debian python3 with numpy and matplotlib, for the Python-driven checks
+# (the python3 first on PATH may be another interpreter).
+find_program(SYSTEM_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+
 # The core's tests (plain C++, no VTK, no display), in the main build and,
 # but for the slow real-data one, in the sanitizer build.
 set(ISOMETRICMORPH_CORE_TESTS

@@ -21,7 +21,6 @@ isometricmorph_add_checked_test(NAME Core.FuzzCore EXPECT "defects refused namin
   COMMAND "$<TARGET_FILE:FuzzCore>" 2000 7)
 
 # The core's include layers (no include a floor up), and their picture current.
-find_program(SYSTEM_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 isometricmorph_add_checked_test(NAME Core.IncludeLayers EXPECT "include layers: [0-9]+ files, [0-9]+ includes, 0 problems"
   COMMAND "${SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/Layers/check_layers.py"
     "${PROJECT_SOURCE_DIR}/Filters/Core" --compare "${PROJECT_SOURCE_DIR}/Documentation/includes.md")

@@ -94,8 +94,7 @@ void IsometricMorphCore::Setup(const Points& source, const Points& target, const
   this->Ready = false;
   this->Method.reset();
   this->Topo = MeshTopology();
-  this->EveryCellMorphed = true;
-  this->KeptCells.clear();
+  this->MorphedAs.clear();
   const bool skeleton = cells.IsSkeleton();
   if (skeleton)
   {
@@ -115,21 +114,28 @@ void IsometricMorphCore::Setup(const Points& source, const Points& target, const
   }
   this->Opts = options;
   this->Cells = cells;
+  if (skeleton && this->Cells.CellBones.empty())
+  {
+    for (size_t b = 0; b < cells.Bones.size(); ++b)
+    {
+      this->Cells.CellBones.emplace_back(static_cast<int>(b), 1); // one cell per bone
+    }
+  }
   if (!skeleton)
   {
     Triangles kept;
+    this->MorphedAs.assign(cells.Faces.size(), -1);
     for (size_t g = 0; g < cells.Faces.size(); ++g)
     {
       if (!IsDegenerate(cells.Faces[g], source) && !IsDegenerate(cells.Faces[g], target))
       {
-        this->KeptCells.push_back(static_cast<int>(g));
+        this->MorphedAs[g] = static_cast<int>(kept.size());
         kept.push_back(cells.Faces[g]);
       }
     }
-    this->EveryCellMorphed = this->KeptCells.size() == cells.Faces.size();
-    if (this->EveryCellMorphed)
+    if (kept.size() == cells.Faces.size())
     {
-      this->KeptCells.clear();
+      this->MorphedAs.clear();
     }
     this->Topo = MeshTopology::Build(static_cast<int>(source.cols()), kept);
   }
@@ -138,22 +144,9 @@ void IsometricMorphCore::Setup(const Points& source, const Points& target, const
   this->X0 = source;
   this->Motion = options.Align ? AlignRigidly(target, source) : RigidMotion();
   this->X1 = this->Motion.Apply(target);
-  if (skeleton)
-  {
-    this->Lengths0.resize(static_cast<Eigen::Index>(cells.Bones.size()));
-    this->Lengths1.resize(this->Lengths0.size());
-    for (size_t b = 0; b < cells.Bones.size(); ++b)
-    {
-      const auto [i, j] = cells.Bones[b];
-      this->Lengths0[b] = (this->X0.col(j) - this->X0.col(i)).norm();
-      this->Lengths1[b] = (this->X1.col(j) - this->X1.col(i)).norm();
-    }
-  }
-  else
-  {
-    this->Lengths0 = EdgeLengths(this->Topo, this->X0);
-    this->Lengths1 = EdgeLengths(this->Topo, this->X1);
-  }
+  const std::vector<std::array<int, 2>>& segments = skeleton ? cells.Bones : this->Topo.Edges;
+  this->Lengths0 = SegmentLengths(segments, this->X0);
+  this->Lengths1 = SegmentLengths(segments, this->X1);
   ReportProgress(progress, 0.2);
 
   this->Method = MakeMorphMethod(options, skeleton);
@@ -200,18 +193,13 @@ void IsometricMorphCore::MeasureSurface(double t, MorphFrame& frame) const
   const Triangles& all = this->Cells.Faces;
   const int m = static_cast<int>(all.size());
   frame.CellLengthDeviation.resize(m);
-  const bool everyCell = this->EveryCellMorphed;
-  std::vector<int> morphedAs(everyCell ? 0 : m, -1);
-  for (size_t k = 0; k < this->KeptCells.size(); ++k)
-  {
-    morphedAs[this->KeptCells[k]] = static_cast<int>(k);
-  }
+  const bool everyCell = this->MorphedAs.empty();
   const Points& x = frame.Positions;
   ForEachBlock(m, 0, [&](int begin, int end) {
     for (int g = begin; g < end; ++g)
     {
       const Triangle& c = all[g];
-      const int h = everyCell ? g : morphedAs[g];
+      const int h = everyCell ? g : this->MorphedAs[g];
       double worst = 0.0;
       for (int k = 0; k < 3; ++k)
       {
@@ -231,20 +219,11 @@ void IsometricMorphCore::MeasureSkeleton(double t, MorphFrame& frame) const
 {
   // Per cell the largest relative deviation of its bones' lengths; a cell
   // without bones (a vertex cell) has none.
-  std::vector<std::pair<int, int>> oneEach;
-  const std::vector<std::pair<int, int>>* cells = &this->Cells.CellBones;
-  if (cells->empty())
+  const std::vector<std::pair<int, int>>& cells = this->Cells.CellBones;
+  frame.CellLengthDeviation.setZero(static_cast<Eigen::Index>(cells.size()));
+  for (size_t c = 0; c < cells.size(); ++c)
   {
-    for (size_t b = 0; b < this->Cells.Bones.size(); ++b)
-    {
-      oneEach.emplace_back(static_cast<int>(b), 1);
-    }
-    cells = &oneEach;
-  }
-  frame.CellLengthDeviation.setZero(static_cast<Eigen::Index>(cells->size()));
-  for (size_t c = 0; c < cells->size(); ++c)
-  {
-    for (int b = (*cells)[c].first; b < (*cells)[c].first + (*cells)[c].second; ++b)
+    for (int b = cells[c].first; b < cells[c].first + cells[c].second; ++b)
     {
       const auto [i, j] = this->Cells.Bones[b];
       const double wanted = (1.0 - t) * this->Lengths0[b] + t * this->Lengths1[b];

@@ -67,9 +67,9 @@ private:
   MorphOptions Opts;
   MorphCells Cells;
   MeshTopology Topo;
-  /// Whether Topo holds every input triangle; if not, which ones it holds.
-  bool EveryCellMorphed = true;
-  std::vector<int> KeptCells;
+  /// Per input triangle its index in Topo, -1 if left out; empty when Topo
+  /// holds every input triangle in order.
+  std::vector<int> MorphedAs;
   Points X0, X1;
   RigidMotion Motion;
   /// Edge lengths of both poses (surfaces: per edge of Topo; skeletons: per bone).

@@ -22,12 +22,12 @@ Points TriangleNormals(const MeshTopology& topo, const Points& x)
   return n;
 }
 
-Eigen::VectorXd EdgeLengths(const MeshTopology& topo, const Points& x)
+Eigen::VectorXd SegmentLengths(const std::vector<std::array<int, 2>>& segments, const Points& x)
 {
-  Eigen::VectorXd l(topo.Edges.size());
-  for (size_t e = 0; e < topo.Edges.size(); ++e)
+  Eigen::VectorXd l(segments.size());
+  for (size_t e = 0; e < segments.size(); ++e)
   {
-    l[e] = (x.col(topo.Edges[e][1]) - x.col(topo.Edges[e][0])).norm();
+    l[e] = (x.col(segments[e][1]) - x.col(segments[e][0])).norm();
   }
   return l;
 }

@@ -13,8 +13,14 @@ namespace imorph
 /// Unit normals of every triangle of a pose; a zero-area triangle gets a zero column.
 Points TriangleNormals(const MeshTopology& topo, const Points& x);
 
+/// Lengths of segments (point index pairs: edges, bones) in a pose.
+Eigen::VectorXd SegmentLengths(const std::vector<std::array<int, 2>>& segments, const Points& x);
+
 /// Edge lengths of a pose.
-Eigen::VectorXd EdgeLengths(const MeshTopology& topo, const Points& x);
+inline Eigen::VectorXd EdgeLengths(const MeshTopology& topo, const Points& x)
+{
+  return SegmentLengths(topo.Edges, x);
+}
 
 /// Signed dihedral angle across every dual arc of a pose, in (-pi, pi]:
 /// the angle from the first triangle's normal to the second's about the

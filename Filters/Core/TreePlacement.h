@@ -42,7 +42,6 @@ std::vector<bool> ChooseAnchors(const MeshTopology& topo, const DualTree& tree);
 /// subtree and the rest, which depend only on the path and on themselves.
 /// Every triangle is placed from the same parent copy either way, so the
 /// soup is the same on one thread as on two.
-
 class TreePlacementPlan
 {
 public:

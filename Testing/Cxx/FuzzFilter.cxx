@@ -85,7 +85,7 @@ vtkSmartPointer<vtkPolyData> Skeleton(const imorph::Points& x, const std::vector
   return pd;
 }
 
-/// Appends one cell of `ids` to the cell array `which` of both poses' copies.
+/// Appends one cell of `ids` to the cell array of `pd` that `get` and `set` reach.
 void AppendCell(vtkPolyData* pd, vtkCellArray* (vtkPolyData::*get)(), void (vtkPolyData::*set)(vtkCellArray*),
   std::initializer_list<vtkIdType> ids)
 {
