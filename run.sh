@@ -88,13 +88,19 @@ skip_reasons() {
     "$1/Testing/Temporary/LastTest.log" 2>/dev/null || true
 }
 
+# ctest in build folder $1 (through the command in $2..., if any), then why
+# any test was skipped; the exit code is ctest's.
+run_ctest() {
+  local dir=$1 rc=0
+  shift
+  (cd "$dir" && "$@" ctest --output-on-failure --no-tests=error -j 2) || rc=$?
+  skip_reasons "$dir"
+  return $rc
+}
+
 run_tests() {
   build
-  cd "$BUILD"
-  local rc=0
-  xvfb ctest --output-on-failure --no-tests=error -j 2 || rc=$?
-  skip_reasons "$BUILD"
-  return $rc
+  run_ctest "$BUILD" xvfb
 }
 
 # Regenerate every baseline image from the current build. Only after looking
@@ -129,10 +135,7 @@ sanitize_build() {
 
 sanitize() {
   sanitize_build
-  local rc=0
-  (cd "$SANITIZE" && ctest --output-on-failure --no-tests=error -j 2) || rc=$?
-  skip_reasons "$SANITIZE"
-  return $rc
+  run_ctest "$SANITIZE"
 }
 
 # Long fuzzing runs: the seeded fuzzers with N cases each (both exit non-zero

@@ -124,19 +124,6 @@ inline MeshCase RandomMesh(std::mt19937& rng)
       c.Hazard = "a collapsed triangle in the target";
       collapse(c.X1);
       break;
-    case 17:
-      c.Hazard = "a triangle with collinear points in the source";
-      c.X0.col(c.Cells[g][1]) = 0.5 * (c.X0.col(c.Cells[g][0]) + c.X0.col(c.Cells[g][2]));
-      break;
-    case 18:
-    {
-      // A sliver: the height 1e-5 of the base, still a triangle with a normal.
-      c.Hazard = "a sliver triangle in the source";
-      const Vec3 a = c.X0.col(c.Cells[g][0]), b = c.X0.col(c.Cells[g][2]);
-      const Vec3 up = (b - a).cross(Vec3(0.3, -0.5, 0.8)).normalized();
-      c.X0.col(c.Cells[g][1]) = 0.5 * (a + b) + 1e-5 * (b - a).norm() * up;
-      break;
-    }
     case 3:
       c.Hazard = "identical poses";
       c.X1 = c.X0;
@@ -221,6 +208,19 @@ inline MeshCase RandomMesh(std::mt19937& rng)
         c.X1.rightCols(k).setOnes();
       }
       c.Defect = " " + std::to_string(n) + " points but the target pose has " + std::to_string(c.X1.cols()) + ";";
+      break;
+    }
+    case 17:
+      c.Hazard = "a triangle with collinear points in the source";
+      c.X0.col(c.Cells[g][1]) = 0.5 * (c.X0.col(c.Cells[g][0]) + c.X0.col(c.Cells[g][2]));
+      break;
+    case 18:
+    {
+      // A sliver: the height 1e-5 of the base, still a triangle with a normal.
+      c.Hazard = "a sliver triangle in the source";
+      const Vec3 a = c.X0.col(c.Cells[g][0]), b = c.X0.col(c.Cells[g][2]);
+      const Vec3 up = (b - a).cross(Vec3(0.3, -0.5, 0.8)).normalized();
+      c.X0.col(c.Cells[g][1]) = 0.5 * (a + b) + 1e-5 * (b - a).norm() * up;
       break;
     }
     default:
