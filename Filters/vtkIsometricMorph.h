@@ -8,7 +8,10 @@
  * point i of the other) and produces the in-between pose S(t) for a morph
  * parameter t in [0, 1], moving as isometrically as possible, after Wuhrer,
  * Bose, Shu, O'Rourke and Brunton, "Morphing of Triangular Meshes in Shape
- * Space". The target is first aligned rigidly onto the source (optional).
+ * Space". The target is first aligned rigidly onto the source (optional),
+ * the morph is computed on the aligned poses, and the rigid motion between
+ * them is interpolated too, so that each pose stays in its own place
+ * (InterpolateRigidMotion).
  *
  * Methods (Method):
  * - REFINED (default): the deformation-gradient frame (below), refined by
@@ -41,7 +44,11 @@
  *
  * Input port 0 ("Input") is the source pose, input port 1 ("Target") the
  * target pose. The output has the source's cells, point order, point and cell
- * data, with the points at S(t) (the source's normals dropped) and:
+ * data, with the points at S(t) (the source's normals dropped). Every float
+ * or double point and cell array with the same name, type and number of
+ * components in both poses is interpolated linearly, as
+ * vtkTemporalInterpolator does; other arrays come from the source, with one
+ * warning naming them (integer arrays equal in both poses silently). And:
  * - cell array "EdgeLengthDeviation": the largest relative deviation of the
  *   cell's edge (or bone) lengths from the interpolated lengths (0 where the
  *   morph is exactly isometric to the interpolation, and for vertex cells);
@@ -58,9 +65,8 @@
  * Time: the filter reports TIME_STEPS (NumberOfTimeSteps values evenly spaced
  * on [0, 1]) and TIME_RANGE [0, 1], so ParaView's animation plays the morph.
  * The requested time (UPDATE_TIME_STEP) is the morph parameter t; without a
- * requested time, MorphTime is used. t is clamped to [0, 1] (no
- * extrapolation: the morph holds its end poses); a requested time that is
- * not finite is an error. The inputs are
+ * requested time, MorphTime is used. t is clamped to [0, 1] unless
+ * Extrapolate is on; a requested time that is not finite is an error. The inputs are
  * treated as static: the filter does not forward its requested time to them
  * (a temporal input delivers whatever it delivers without a time request).
  *
@@ -181,6 +187,33 @@ public:
 
   ///@{
   /**
+   * Carry the morph along the rigid motion between the poses, interpolated
+   * (rotation by quaternion SLERP about the source's centroid, the centroid
+   * moved linearly), so that t = 0 is the source and t = 1 the target, each
+   * in its own place. Default on. Off: the morph stays in the source's
+   * place and ends at the target aligned onto the source. No effect without
+   * Alignment.
+   */
+  vtkSetMacro(InterpolateRigidMotion, bool);
+  vtkGetMacro(InterpolateRigidMotion, bool);
+  vtkBooleanMacro(InterpolateRigidMotion, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Continue the morph past its poses for a requested time outside [0, 1]:
+   * lengths linearly (kept above a thousandth of the shorter pose's),
+   * normals, bone directions and the rigid motion along their great
+   * circles; point and cell arrays hold their end values. Default off: the
+   * morph holds its end poses.
+   */
+  vtkSetMacro(Extrapolate, bool);
+  vtkGetMacro(Extrapolate, bool);
+  vtkBooleanMacro(Extrapolate, bool);
+  ///@}
+
+  ///@{
+  /**
    * Morph method. Default REFINED: the deformation-gradient frame followed by
    * RefinementIterations as-rigid-as-possible iterations toward the triangles
    * with the shape space's interpolated edge lengths, the most isometric of
@@ -282,6 +315,8 @@ protected:
   double MorphTime = 0.5;
   int NumberOfTimeSteps = 21;
   bool Alignment = true;
+  bool InterpolateRigidMotion = true;
+  bool Extrapolate = false;
   int Method = REFINED;
   int RefinementIterations = 5;
   double NormalWeight = 0.0;

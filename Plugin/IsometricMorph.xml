@@ -149,6 +149,28 @@
           rigid motion is not morphed rigidly.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="InterpolateRigidMotion" command="SetInterpolateRigidMotion"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Keep each pose in its own place: the morph is computed on the
+          aligned poses, then carried along the rigid motion between them,
+          interpolated (rotation by quaternion SLERP, the centroid moved
+          linearly), so that t = 0 is the source and t = 1 the target where
+          they are. Off: the morph stays in the source's place and ends at the
+          target aligned onto the source.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Extrapolate" command="SetExtrapolate"
+                         number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Continue the morph past its poses for a time outside [0, 1]:
+          lengths linearly (kept positive), normals, bone directions and the
+          rigid motion along their great circles; arrays hold their end
+          values. Off: the morph holds its end poses.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="NumberOfTimeSteps" command="SetNumberOfTimeSteps"
                          number_of_elements="1" default_values="21">
         <IntRangeDomain name="range" min="2" max="100000"/>
@@ -236,6 +258,8 @@
         <Property name="Reconstruction"/>
         <Property name="StitchingWeights"/>
         <Property name="Alignment"/>
+        <Property name="InterpolateRigidMotion"/>
+        <Property name="Extrapolate"/>
         <Property name="MorphTime"/>
         <Property name="NumberOfTimeSteps"/>
       </PropertyGroup>

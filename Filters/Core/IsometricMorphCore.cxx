@@ -144,6 +144,7 @@ void IsometricMorphCore::Setup(const Points& source, const Points& target, const
   this->X0 = source;
   this->Motion = options.Align ? AlignRigidly(target, source) : RigidMotion();
   this->X1 = this->Motion.Apply(target);
+  this->Path = RigidPath(this->Motion, source.rowwise().mean());
   const std::vector<std::array<int, 2>>& segments = skeleton ? cells.Bones : this->Topo.Edges;
   this->Lengths0 = SegmentLengths(segments, this->X0);
   this->Lengths1 = SegmentLengths(segments, this->X1);
@@ -189,7 +190,7 @@ void IsometricMorphCore::MeasureSurface(double t, MorphFrame& frame) const
   // Per input triangle the largest relative deviation of its edge lengths
   // from the interpolated ones (each edge measured from its triangle's side:
   // the same value whichever triangle measures it).
-  const Eigen::VectorXd lengths = (1.0 - t) * this->Lengths0 + t * this->Lengths1;
+  const Eigen::VectorXd lengths = InterpolatedLengths(this->Lengths0, this->Lengths1, t);
   const Triangles& all = this->Cells.Faces;
   const int m = static_cast<int>(all.size());
   frame.CellLengthDeviation.resize(m);
@@ -206,8 +207,8 @@ void IsometricMorphCore::MeasureSurface(double t, MorphFrame& frame) const
         const int i = c[k], j = c[(k + 1) % 3];
         // A triangle left out has no edges in the topology: its own lengths.
         const double wanted = h >= 0 ? lengths[this->Topo.TriangleEdges[h][k]]
-                                     : (1.0 - t) * (this->X0.col(j) - this->X0.col(i)).norm() +
-            t * (this->X1.col(j) - this->X1.col(i)).norm();
+                                     : InterpolatedLength((this->X0.col(j) - this->X0.col(i)).norm(),
+                                         (this->X1.col(j) - this->X1.col(i)).norm(), t);
         worst = std::max(worst, Deviation((x.col(j) - x.col(i)).norm(), wanted));
       }
       frame.CellLengthDeviation[g] = worst;
@@ -226,7 +227,7 @@ void IsometricMorphCore::MeasureSkeleton(double t, MorphFrame& frame) const
     for (int b = cells[c].first; b < cells[c].first + cells[c].second; ++b)
     {
       const auto [i, j] = this->Cells.Bones[b];
-      const double wanted = (1.0 - t) * this->Lengths0[b] + t * this->Lengths1[b];
+      const double wanted = InterpolatedLength(this->Lengths0[b], this->Lengths1[b], t);
       const double l = (frame.Positions.col(j) - frame.Positions.col(i)).norm();
       frame.CellLengthDeviation[c] = std::max(frame.CellLengthDeviation[c], Deviation(l, wanted));
     }

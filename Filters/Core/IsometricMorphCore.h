@@ -46,6 +46,9 @@ public:
   void Setup(const Points& source, const Points& target, const Triangles& cells,
     const MorphOptions& options, const ProgressCallback& progress = {});
 
+  /// S(t) on the aligned poses (in the source's place). t in [0, 1]
+  /// interpolates; outside it extrapolates the segment (lengths linearly,
+  /// kept positive; directions and rotations along their great circles).
   MorphFrame Evaluate(double t, const ProgressCallback& progress = {});
 
   bool IsReady() const { return this->Ready; }
@@ -57,6 +60,9 @@ public:
   const Points& Source() const { return this->X0; }
   const Points& AlignedTarget() const { return this->X1; }
   const RigidMotion& Alignment() const { return this->Motion; }
+  /// The rigid motion from the source's place to the target's, interpolated:
+  /// Placement().Apply(t, frame.Positions) puts S(t) in its own place.
+  const RigidPath& Placement() const { return this->Path; }
   const MorphOptions& Options() const { return this->Opts; }
 
 private:
@@ -72,6 +78,7 @@ private:
   std::vector<int> MorphedAs;
   Points X0, X1;
   RigidMotion Motion;
+  RigidPath Path;
   /// Edge lengths of both poses (surfaces: per edge of Topo; skeletons: per bone).
   Eigen::VectorXd Lengths0, Lengths1;
   std::unique_ptr<MorphMethod> Method;

@@ -32,4 +32,34 @@ RigidMotion AlignRigidly(const Points& moving, const Points& fixed)
   motion.Translation = cf - motion.Rotation * cm;
   return motion;
 }
+
+RigidPath::RigidPath(const RigidMotion& alignment, const Vec3& pivot)
+  : Pivot(pivot)
+{
+  // The alignment x -> R x + c takes the target's centroid onto the pivot,
+  // so its inverse R^T (x - c) takes the pivot onto the target's centroid.
+  const Eigen::Matrix3d back = alignment.Rotation.transpose();
+  this->Shift = back * (pivot - alignment.Translation) - pivot;
+  const Eigen::AngleAxisd turn(back);
+  this->Angle = turn.angle();
+  this->Axis = turn.axis();
+}
+
+RigidMotion RigidPath::At(double t) const
+{
+  RigidMotion motion;
+  motion.Rotation = Eigen::AngleAxisd(t * this->Angle, this->Axis).toRotationMatrix();
+  motion.Translation = this->Pivot + t * this->Shift - motion.Rotation * this->Pivot;
+  return motion;
+}
+
+void RigidPath::Apply(double t, Points& x) const
+{
+  if (t == 0.0)
+  {
+    return;
+  }
+  const RigidMotion motion = this->At(t);
+  x = motion.Apply(x);
+}
 }

@@ -71,7 +71,7 @@ ShapeSpacePoint ShapeSpaceSegment::Interpolate(double t) const
 
 void ShapeSpaceSegment::Interpolate(double t, ShapeSpacePoint& s) const
 {
-  s.Lengths = (1.0 - t) * this->S0.Lengths + t * this->S1.Lengths;
+  s.Lengths = InterpolatedLengths(this->S0.Lengths, this->S1.Lengths, t);
   s.RootPositions = (1.0 - t) * this->S0.RootPositions + t * this->S1.RootPositions;
   s.RootDirections.resize(3, this->S0.RootDirections.cols());
   for (Eigen::Index k = 0; k < s.RootDirections.cols(); ++k)
@@ -103,7 +103,7 @@ const ShapeSpacePoint& EncodedPoses::At(double t)
 
 const ShapeSpacePoint& EncodedPoses::LengthsAt(double t)
 {
-  this->Interpolated.Lengths = (1.0 - t) * this->Segment.Start().Lengths + t * this->Segment.End().Lengths;
+  this->Interpolated.Lengths = InterpolatedLengths(this->Segment.Start().Lengths, this->Segment.End().Lengths, t);
   return this->Interpolated;
 }
 }

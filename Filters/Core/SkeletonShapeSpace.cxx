@@ -149,7 +149,7 @@ void SkeletonMorph::Setup(const Points& source, const Points& target, const std:
 
 double SkeletonMorph::InterpolatedLength(int b, double t) const
 {
-  return (1.0 - t) * this->BoneL0[b] + t * this->BoneL1[b];
+  return imorph::InterpolatedLength(this->BoneL0[b], this->BoneL1[b], t);
 }
 
 Points SkeletonMorph::Evaluate(double t) const
@@ -159,7 +159,7 @@ Points SkeletonMorph::Evaluate(double t) const
   for (size_t k = 0; k < this->Order.size(); ++k)
   {
     const Link& link = this->Order[k];
-    const double l = (1.0 - t) * this->L0[k] + t * this->L1[k];
+    const double l = imorph::InterpolatedLength(this->L0[k], this->L1[k], t);
     x.col(link.Child) = x.col(link.Parent) + l * Slerp(this->D0.col(k), this->D1.col(k), t, this->Axes.col(k));
   }
   return x;

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Theorem 3.1 on the paper's Fig. 2 example (test::SineStrip). The dual
 // graph is a tree, so both reconstructions must give every edge exactly its
-// interpolated length and Q/Q* = 1.
+// interpolated length and Q/Q* = 1, and extrapolated past the poses every
+// edge keeps its extrapolated length.
 #include "SyntheticMeshes.h"
 #include "TestHelpers.h"
 
@@ -43,6 +44,16 @@ int main()
           test::MaxRelativeLengthDeviation(core.Topology(), f.Positions, (1.0 - t) * l0 + t * l1);
         test::CheckAtMost(dev, 1e-9, name + ": max relative edge-length error at t = " + test::Num(t));
         test::Check(f.Statistic("ClampedPlacements") == 0, name + ": no clamped placement");
+      }
+      // Extrapolated, the polygon stays exact to the extrapolated lengths
+      // (which stay positive and triangular this close to the poses).
+      for (double t : { -0.3, 1.25 })
+      {
+        const MorphFrame f = core.Evaluate(t);
+        const double dev = test::MaxRelativeLengthDeviation(core.Topology(), f.Positions, (1.0 - t) * l0 + t * l1);
+        test::CheckAtMost(dev, 1e-9, name + ": max relative edge-length error extrapolated to t = " + test::Num(t));
+        test::Check(f.Statistic("ClampedPlacements") == 0, name + ": no clamped placement at t = " + test::Num(t));
+        test::CheckAtMost(f.CellLengthDeviation.maxCoeff(), 1e-9, name + ": the core's own deviation at t = " + test::Num(t));
       }
       const double q = IsometryRatio(core.Topology(), frames);
       test::CheckAtMost(std::abs(q - 1.0), 1e-9, name + ": |Q/Q* - 1| over 11 frames");

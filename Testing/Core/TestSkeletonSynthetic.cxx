@@ -102,6 +102,20 @@ int main()
     }
   }
   test::CheckAtMost((odd.Evaluate(1.0) - y1).norm(), 1e-12, "odd bones: S(1) = S1");
+  // Extrapolated: bone 0 continues its line 1 -> 2 until it would shrink
+  // below a thousandth of its shorter length; the others keep theirs.
+  const std::vector<std::pair<double, std::array<double, 4>>> past = { { -0.5, { 0.5, 1, 0, 1 } },
+    { 1.5, { 2.5, 1, 0, 1 } }, { 3.0, { 4.0, 1, 0, 1 } }, { -2.0, { 0.001, 1, 0, 1 } } };
+  for (const auto& [t, lengths] : past)
+  {
+    const Points x = odd.Evaluate(t);
+    for (size_t b = 0; b < chain.size(); ++b)
+    {
+      const double l = (x.col(chain[b][1]) - x.col(chain[b][0])).norm();
+      test::CheckAtMost(std::abs(l - lengths[b]), 1e-12,
+        "bone " + std::to_string(b) + " has its extrapolated length at t = " + test::Num(t));
+    }
+  }
 
   // Refusals.
   Points tri(3, 3);

@@ -3,6 +3,7 @@ set(vtk_tests
   TestHardCases
   TestMorphBadInput
   TestMorphTimeSteps
+  TestPosesInPlace
   TestSkeletonMorph)
 foreach (test IN LISTS vtk_tests)
   add_executable(${test} ${test}.cxx)

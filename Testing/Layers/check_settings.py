@@ -1,10 +1,13 @@
 #!/usr/bin/python3
-"""Checks that the filter's settings have one definition: every property of
-the ParaView XML has a setter in vtkIsometricMorph.h whose clamp equals the
-XML's range (or, for an enumeration, spans exactly its entries' values), and
-PrintSelf prints it by name.
+"""Checks that each filter's settings have one definition: every property of
+its proxy in the ParaView XML has a setter in the filter's header whose
+clamp equals the XML's range (or, for an enumeration, spans exactly its
+entries' values), and PrintSelf (in any of the sources given) prints it by
+name.
 
-    check_settings.py <Plugin/IsometricMorph.xml> <Filters/vtkIsometricMorph.h> <Filters/vtkIsometricMorph.cxx>
+    check_settings.py <Plugin/IsometricMorph.xml> <Proxy>=<header>,<source>[,<source>...] ...
+
+Enumerators are looked up in every header given.
 """
 import re
 import sys
@@ -20,37 +23,35 @@ def constants(header):
 
 
 def number(text, names):
-    text = text.strip()
+    text = text.strip().split("::")[-1]
     if text in names:
         return names[text]
     return float(text)
 
 
-def main(xml_path, header_path, source_path):
-    header = open(header_path).read()
-    source = open(source_path).read()
-    names = constants(header)
+def check_proxy(proxy, header, sources, names, problems):
     clamps = {m[0]: (number(m[1], names), number(m[2], names)) for m in
-              re.findall(r"vtkSetClampMacro\((\w+),\s*\w+,\s*(-?[\w.]+),\s*(-?[\w.]+)\)", header)}
+              re.findall(r"vtkSetClampMacro\((\w+),\s*\w+,\s*(-?[\w.:]+),\s*(-?[\w.:]+)\)", header)}
     plain = set(re.findall(r"vtkSetMacro\((\w+),", header))
-    printed = set(re.findall(r'os << indent << "(\w+): "', source))
-    problems, checked = [], 0
-    for prop in ET.parse(xml_path).getroot().iter():
+    printed = set(re.findall(r'os << indent << "(\w+): "', sources))
+    checked = 0
+    for prop in proxy.iter():
         if not prop.tag.endswith("VectorProperty") or prop.get("information_only") == "1":
             continue
-        name = prop.get("name")
+        name = proxy.get("name") + "." + prop.get("name")
+        key = prop.get("name")
         checked += 1
-        if name not in printed:
+        if key not in printed:
             problems.append("%s is not printed by PrintSelf" % name)
         rng = prop.find("IntRangeDomain")
         rng = rng if rng is not None else prop.find("DoubleRangeDomain")
         enum = prop.find("EnumerationDomain")
-        if name in plain and prop.find("BooleanDomain") is not None:
+        if key in plain and prop.find("BooleanDomain") is not None:
             continue
-        if name not in clamps:
+        if key not in clamps:
             problems.append("%s has no vtkSetClampMacro in the header" % name)
             continue
-        lo, hi = clamps[name]
+        lo, hi = clamps[key]
         if enum is not None:
             values = sorted(int(e.get("value")) for e in enum.findall("Entry"))
             if values != list(range(int(lo), int(hi) + 1)):
@@ -62,6 +63,27 @@ def main(xml_path, header_path, source_path):
                 problems.append("%s: the XML's range is %s..%s, the header's clamp %s..%s" % (name, xlo, xhi, lo, hi))
         else:
             problems.append("%s: the header clamps it but the XML gives no range" % name)
+    return checked
+
+
+def main(xml_path, *filters):
+    classes = {}
+    for spec in filters:
+        proxy, files = spec.split("=", 1)
+        files = files.split(",")
+        classes[proxy] = (open(files[0]).read(), "".join(open(f).read() for f in files[1:]))
+    names = {}
+    for header, _ in classes.values():
+        names.update(constants(header))
+    problems, checked = [], 0
+    proxies = {p.get("name"): p for p in ET.parse(xml_path).getroot().iter("SourceProxy")}
+    for name in sorted(set(proxies) | set(classes)):
+        if name not in classes:
+            problems.append("proxy %s: no header given to check it against" % name)
+        elif name not in proxies:
+            problems.append("proxy %s is not in the XML" % name)
+        else:
+            checked += check_proxy(proxies[name], classes[name][0], classes[name][1], names, problems)
     for p in problems:
         print("setting problem:", p)
     print("settings: %d properties checked, %d problems" % (checked, len(problems)))
@@ -69,4 +91,4 @@ def main(xml_path, header_path, source_path):
 
 
 if __name__ == "__main__":
-    sys.exit(main(*sys.argv[1:4]))
+    sys.exit(main(*sys.argv[1:]))

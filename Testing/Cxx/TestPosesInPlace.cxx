@@ -1,0 +1,222 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkIsometricMorph keeps each pose in its own place and carries the poses'
+// arrays: with the target moved far away (a large rotation and translation)
+// S(0) is the source and S(1) the moved target; a rigidly moved copy morphs
+// as a pure rigid motion; with InterpolateRigidMotion off the morph ends on
+// the target aligned onto the source; linear point and cell fields are
+// interpolated exactly, and arrays that cannot be are copied from the
+// source with one warning naming them.
+#include "MorphTestUtilities.h"
+#include "vtkIsometricMorph.h"
+
+#include "vtkCellData.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkIntArray.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkTransform.h"
+#include "vtkTransformPolyDataFilter.h"
+
+#include <array>
+#include <vector>
+
+namespace
+{
+vtkSmartPointer<vtkPolyData> Moved(vtkPolyData* pose, const std::array<double, 3>& shift, double angle,
+  const std::array<double, 3>& axis)
+{
+  vtkNew<vtkTransform> motion;
+  motion->Translate(shift.data());
+  motion->RotateWXYZ(angle, axis.data());
+  vtkNew<vtkTransformPolyDataFilter> move;
+  move->SetTransform(motion);
+  move->SetInputData(pose);
+  move->Update();
+  vtkSmartPointer<vtkPolyData> moved = move->GetOutput();
+  return moved;
+}
+
+vtkSmartPointer<vtkPolyData> Frame(vtkIsometricMorph* morph, double t)
+{
+  morph->UpdateTimeStep(t);
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->DeepCopy(morph->GetOutput());
+  return copy;
+}
+
+// The largest relative change of an edge length between two poses of one mesh.
+double MaxEdgeChange(vtkPolyData* a, vtkPolyData* b)
+{
+  double worst = 0.0;
+  const vtkIdType* ids;
+  vtkIdType n;
+  vtkCellArray* polys = a->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
+  {
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      double p[3], q[3], r[3], s[3];
+      a->GetPoint(ids[k], p);
+      a->GetPoint(ids[(k + 1) % n], q);
+      b->GetPoint(ids[k], r);
+      b->GetPoint(ids[(k + 1) % n], s);
+      const double la = std::sqrt(vtkMath::Distance2BetweenPoints(p, q));
+      const double lb = std::sqrt(vtkMath::Distance2BetweenPoints(r, s));
+      worst = std::max(worst, std::abs(la - lb) / la);
+    }
+  }
+  return worst;
+}
+
+template <typename Array>
+vtkSmartPointer<Array> Field(const char* name, vtkIdType n, int components, double offset, double slope)
+{
+  auto a = vtkSmartPointer<Array>::New();
+  a->SetName(name);
+  a->SetNumberOfComponents(components);
+  a->SetNumberOfTuples(n);
+  for (vtkIdType i = 0; i < n * components; ++i)
+  {
+    a->SetValue(i, static_cast<typename Array::ValueType>(offset + slope * static_cast<double>(i % 1000)));
+  }
+  return a;
+}
+}
+
+int main()
+{
+  vtkSmartPointer<vtkPolyData> source = ReadPose("horse-gallop-0001.ply");
+  vtkSmartPointer<vtkPolyData> target = ReadPose("horse-gallop-0020.ply");
+  const double diagonal = source->GetLength();
+
+  // The target far away: the Transform, and a larger one about a skew axis.
+  const std::vector<std::pair<std::string, vtkSmartPointer<vtkPolyData>>> placed = {
+    { "translated and turned 60 degrees about z", Moved(target, { 1.0, 0.3, 0.0 }, 60.0, { 0, 0, 1 }) },
+    { "turned 170 degrees about a skew axis", Moved(target, { 5.0, -3.0, 2.0 }, 170.0, { 1, 1, 0.3 }) },
+  };
+  for (const auto& [name, moved] : placed)
+  {
+    vtkNew<vtkIsometricMorph> morph;
+    morph->SetInputData(0, source);
+    morph->SetTargetData(moved);
+    test::CheckAtMost(MaxPointDistance(Frame(morph, 0.0), source) / diagonal, 1e-9, name + ": S(0) is the source");
+    test::CheckAtMost(MaxPointDistance(Frame(morph, 1.0), moved) / diagonal, 1e-9,
+      name + ": S(1) is the target in its own place");
+    // Mid-morph the pose lies between the two places, not at either.
+    vtkSmartPointer<vtkPolyData> half = Frame(morph, 0.5);
+    test::Check(MaxPointDistance(half, source) > 0.1 * diagonal && MaxPointDistance(half, moved) > 0.1 * diagonal,
+      name + ": S(0.5) has left the source's place and not reached the target's");
+    // Today's behaviour on request: the morph stays in the source's place.
+    morph->InterpolateRigidMotionOff();
+    test::Check(MaxPointDistance(Frame(morph, 1.0), moved) > 0.1 * diagonal,
+      name + ": with InterpolateRigidMotion off, S(1) is the target aligned onto the source");
+    test::CheckAtMost(MaxPointDistance(Frame(morph, 0.0), source) / diagonal, 1e-12,
+      name + ": with InterpolateRigidMotion off, S(0) is the source");
+  }
+
+  // A rigidly moved copy morphs as a pure rigid motion (in double
+  // precision: float points would round the copy off its rigid motion).
+  vtkSmartPointer<vtkPolyData> exact = DeepCopyOf(source);
+  {
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    points->DeepCopy(source->GetPoints());
+    exact->SetPoints(points);
+  }
+  vtkSmartPointer<vtkPolyData> copy = Moved(exact, { 2.0, -1.0, 0.5 }, 135.0, { 0.2, 1, 0.4 });
+  {
+    vtkNew<vtkIsometricMorph> morph;
+    morph->SetInputData(0, exact);
+    morph->SetTargetData(copy);
+    for (double t : { 0.25, 0.5, 0.75 })
+    {
+      vtkSmartPointer<vtkPolyData> frame = Frame(morph, t);
+      test::CheckAtMost(MaxEdgeChange(exact, frame), 1e-9,
+        "a rigidly moved copy keeps every edge length at t = " + test::Num(t));
+      test::Check(MaxPointDistance(frame, source) > 0.1 * diagonal, "and moves at t = " + test::Num(t));
+    }
+    // Extrapolated, the copy keeps moving rigidly along the same motion.
+    morph->ExtrapolateOn();
+    vtkSmartPointer<vtkPolyData> past = Frame(morph, 1.5);
+    test::CheckAtMost(MaxEdgeChange(exact, past), 1e-9, "extrapolated to t = 1.5, still rigid");
+    test::Check(MaxPointDistance(past, copy) > 0.1 * diagonal, "extrapolated to t = 1.5, past the target");
+    morph->ExtrapolateOff();
+    test::CheckAtMost(MaxPointDistance(Frame(morph, 1.5), copy) / diagonal, 1e-9,
+      "without Extrapolate, t = 1.5 holds the target");
+  }
+
+  // Arrays: linear fields interpolate exactly; the rest come from the source.
+  vtkSmartPointer<vtkPolyData> a = DeepCopyOf(source);
+  vtkSmartPointer<vtkPolyData> b = DeepCopyOf(target);
+  const vtkIdType np = a->GetNumberOfPoints(), nc = a->GetNumberOfCells();
+  a->GetPointData()->AddArray(Field<vtkDoubleArray>("Temperature", np, 1, 0.0, 2.0));
+  b->GetPointData()->AddArray(Field<vtkDoubleArray>("Temperature", np, 1, 5.0, 1.0));
+  a->GetPointData()->SetVectors(Field<vtkFloatArray>("Velocity", np, 3, 1.0, 0.5));
+  b->GetPointData()->SetVectors(Field<vtkFloatArray>("Velocity", np, 3, -3.0, 0.25));
+  a->GetCellData()->AddArray(Field<vtkFloatArray>("Pressure", nc, 1, 1.0, 4.0));
+  b->GetCellData()->AddArray(Field<vtkFloatArray>("Pressure", nc, 1, 9.0, -4.0));
+  a->GetPointData()->AddArray(Field<vtkIntArray>("Region", np, 1, 0.0, 1.0));
+  b->GetPointData()->AddArray(Field<vtkIntArray>("Region", np, 1, 3.0, 1.0));
+  a->GetPointData()->AddArray(Field<vtkIntArray>("Label", np, 1, 7.0, 0.0));
+  b->GetPointData()->AddArray(Field<vtkIntArray>("Label", np, 1, 7.0, 0.0));
+  a->GetCellData()->AddArray(Field<vtkDoubleArray>("Stress", nc, 3, 0.0, 1.0));
+  b->GetCellData()->AddArray(Field<vtkDoubleArray>("Stress", nc, 1, 0.0, 1.0));
+  a->GetPointData()->AddArray(Field<vtkDoubleArray>("OnlyInSource", np, 1, 0.0, 1.0));
+  const vtkSmartPointer<vtkPolyData> aBefore = DeepCopyOf(a), bBefore = DeepCopyOf(b);
+  {
+    vtkNew<vtkIsometricMorph> morph;
+    vtkNew<ErrorCapture> warnings;
+    morph->AddObserver(vtkCommand::WarningEvent, warnings);
+    morph->SetInputData(0, a);
+    morph->SetTargetData(b);
+    for (double t : { 0.25, 0.5, 0.75 })
+    {
+      vtkSmartPointer<vtkPolyData> frame = Frame(morph, t);
+      auto expect = [&](vtkDataArray* out, vtkDataArray* from, vtkDataArray* to, double tolerance,
+                      const std::string& what) {
+        test::Check(out != nullptr, what + " is in the output");
+        if (!out)
+        {
+          return;
+        }
+        double worst = 0.0;
+        for (vtkIdType i = 0; i < out->GetNumberOfValues(); ++i)
+        {
+          const int c = out->GetNumberOfComponents();
+          const double want = (1 - t) * from->GetComponent(i / c, i % c) + t * to->GetComponent(i / c, i % c);
+          worst = std::max(worst, std::abs(out->GetComponent(i / c, i % c) - want));
+        }
+        test::CheckAtMost(worst, tolerance, what + " interpolated at t = " + test::Num(t));
+      };
+      expect(frame->GetPointData()->GetArray("Temperature"), a->GetPointData()->GetArray("Temperature"),
+        b->GetPointData()->GetArray("Temperature"), 1e-12, "point array Temperature (double)");
+      expect(frame->GetPointData()->GetArray("Velocity"), a->GetPointData()->GetArray("Velocity"),
+        b->GetPointData()->GetArray("Velocity"), 1e-3, "point vectors Velocity (float)");
+      expect(frame->GetCellData()->GetArray("Pressure"), a->GetCellData()->GetArray("Pressure"),
+        b->GetCellData()->GetArray("Pressure"), 1e-3, "cell array Pressure (float)");
+      test::Check(frame->GetPointData()->GetVectors() &&
+          !std::strcmp(frame->GetPointData()->GetVectors()->GetName(), "Velocity"),
+        "the interpolated Velocity stays the active vectors");
+      for (const char* name : { "Region", "Label", "OnlyInSource" })
+      {
+        expect(frame->GetPointData()->GetArray(name), a->GetPointData()->GetArray(name),
+          a->GetPointData()->GetArray(name), 0.0, std::string("point array ") + name + ", from the source,");
+      }
+      expect(frame->GetCellData()->GetArray("Stress"), a->GetCellData()->GetArray("Stress"),
+        a->GetCellData()->GetArray("Stress"), 0.0, "cell array Stress (3 against 1 components), from the source,");
+    }
+    test::Check(warnings->Count == 1, "one warning over three frames, got " + std::to_string(warnings->Count));
+    for (const char* name : { "'Region'", "'Stress'", "'OnlyInSource'" })
+    {
+      test::Check(warnings->Message.find(name) != std::string::npos,
+        std::string("the warning names ") + name + ": " + warnings->Message);
+    }
+    test::Check(warnings->Message.find("'Label'") == std::string::npos,
+      "an integer array equal in both poses is copied without a warning: " + warnings->Message);
+  }
+  test::Check(SamePointsBitwise(a, aBefore) && SamePointsBitwise(b, bBefore) &&
+      a->GetPointData()->GetNumberOfArrays() == aBefore->GetPointData()->GetNumberOfArrays(),
+    "the inputs are untouched");
+  return test::Finish("TestPosesInPlace");
+}
