@@ -1,6 +1,7 @@
 # The VTK module: vtkIsometricMorph, a thin adapter over the core in Core/.
 set(classes
-  vtkIsometricMorph)
+  vtkIsometricMorph
+  vtkIsometricTemporalInterpolator)
 
 # The adapters both filters share; private, so not wrapped and not installed.
 vtk_module_add_module(IsometricMorph::IsometricMorphFilters

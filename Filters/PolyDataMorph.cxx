@@ -9,6 +9,7 @@
 #include "vtkFloatArray.h"
 #include "vtkInformation.h"
 #include "vtkPointData.h"
+#include "vtkPointSet.h"
 #include "vtkPoints.h"
 
 #include <algorithm>
@@ -196,6 +197,131 @@ const char* AssociationName(int association)
 {
   return association == vtkDataObject::FIELD_ASSOCIATION_POINTS ? "point" : "cell";
 }
+// One array of the source and its partner in the target.
+struct ArrayPair
+{
+  int Association; // vtkDataObject::FIELD_ASSOCIATION_POINTS or _CELLS
+  std::string Name;
+  vtkDataArray* From;
+  vtkDataArray* To;
+};
+
+void PairAttributes(vtkDataSetAttributes* from, vtkDataSetAttributes* to, int association, const PoseNames& names,
+  std::vector<ArrayPair>& pairs, std::vector<std::string>& unpaired)
+{
+  const char* kind = AssociationName(association);
+  for (int k = 0; k < from->GetNumberOfArrays(); ++k)
+  {
+    vtkDataArray* a = from->GetArray(k);
+    const char* name = a ? a->GetName() : nullptr;
+    // Unnamed arrays cannot be matched; the morph's own arrays and the
+    // source's normals are rewritten anyway.
+    if (!name || !std::strcmp(name, DeviationArrayName) || !std::strcmp(name, SpreadArrayName) ||
+      a == from->GetNormals())
+    {
+      continue;
+    }
+    vtkDataArray* b = to->GetArray(name);
+    std::ostringstream why;
+    if (!b)
+    {
+      why << "missing in " << names.Target;
+    }
+    else if (b->GetDataType() != a->GetDataType() || b->GetNumberOfComponents() != a->GetNumberOfComponents() ||
+      b->GetNumberOfTuples() != a->GetNumberOfTuples())
+    {
+      why << a->GetDataTypeAsString() << " x " << a->GetNumberOfComponents() << " here, "
+          << b->GetDataTypeAsString() << " x " << b->GetNumberOfComponents() << " in " << names.Target;
+    }
+    else if (!IsReal(a) || !IsReal(b))
+    {
+      if (!SameValues(a, b))
+      {
+        why << a->GetDataTypeAsString() << " values that differ; only float and double arrays are interpolated";
+      }
+    }
+    else
+    {
+      pairs.push_back({ association, name, a, b });
+    }
+    if (!why.str().empty())
+    {
+      unpaired.push_back(std::string(kind) + " array '" + name + "' (" + why.str() + ")");
+    }
+  }
+}
+
+// The arrays of two poses that are interpolated, and (as sentences) those that are not.
+std::vector<ArrayPair> PairArrays(vtkDataSet* source, vtkDataSet* target, const PoseNames& names,
+  std::vector<std::string>& unpaired)
+{
+  std::vector<ArrayPair> pairs;
+  PairAttributes(source->GetPointData(), target->GetPointData(), vtkDataObject::FIELD_ASSOCIATION_POINTS, names,
+    pairs, unpaired);
+  PairAttributes(source->GetCellData(), target->GetCellData(), vtkDataObject::FIELD_ASSOCIATION_CELLS, names,
+    pairs, unpaired);
+  return pairs;
+}
+}
+
+void BlendArrays(vtkDataSet* source, vtkDataSet* target, double t, vtkDataSet* output)
+{
+  std::vector<std::string> unpaired;
+  for (const ArrayPair& pair : PairArrays(source, target, {}, unpaired))
+  {
+    vtkDataSetAttributes* to = pair.Association == vtkDataObject::FIELD_ASSOCIATION_POINTS
+      ? static_cast<vtkDataSetAttributes*>(output->GetPointData())
+      : output->GetCellData();
+    int index = -1;
+    to->GetAbstractArray(pair.Name.c_str(), index);
+    const int active = index >= 0 ? to->IsArrayAnAttribute(index) : -1;
+    vtkSmartPointer<vtkDataArray> blended = pair.From->GetDataType() == VTK_FLOAT
+      ? Blend(vtkFloatArray::SafeDownCast(pair.From), vtkFloatArray::SafeDownCast(pair.To), t)
+      : Blend(vtkDoubleArray::SafeDownCast(pair.From), vtkDoubleArray::SafeDownCast(pair.To), t);
+    if (active >= 0)
+    {
+      to->SetAttribute(blended, active);
+    }
+    else
+    {
+      to->AddArray(blended);
+    }
+  }
+}
+
+std::string UnpairedArrays(vtkDataSet* source, vtkDataSet* target, const PoseNames& names)
+{
+  std::vector<std::string> unpaired;
+  PairArrays(source, target, names, unpaired);
+  std::ostringstream msg;
+  for (size_t k = 0; k < unpaired.size(); ++k)
+  {
+    msg << (k ? "; " : "") << unpaired[k];
+  }
+  return msg.str();
+}
+
+void BlendPointSets(vtkPointSet* source, vtkPointSet* target, double t, vtkPointSet* output)
+{
+  output->ShallowCopy(source);
+  vtkNew<vtkPoints> points;
+  points->SetDataType(source->GetPoints() ? source->GetPoints()->GetDataType() : VTK_FLOAT);
+  const vtkIdType n = source->GetNumberOfPoints();
+  points->SetNumberOfPoints(n);
+  const double s = std::min(1.0, std::max(0.0, t));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3], q[3];
+    source->GetPoint(i, p);
+    target->GetPoint(i, q);
+    for (int k = 0; k < 3; ++k)
+    {
+      p[k] = (1.0 - s) * p[k] + s * q[k];
+    }
+    points->SetPoint(i, p);
+  }
+  output->SetPoints(points);
+  BlendArrays(source, target, s, output);
 }
 
 Points PosePoints(vtkPolyData* pose)
@@ -237,99 +363,85 @@ void AddFieldValue(vtkPolyData* data, const char* name, double value)
   data->GetFieldData()->AddArray(a);
 }
 
+std::vector<PolyDataMorph::Stamp> PolyDataMorph::StampsOf(vtkPolyData* pose)
+{
+  std::vector<Stamp> stamps;
+  auto add = [&](vtkDataArray* a) { stamps.push_back({ a, a ? a->GetMTime() : 0 }); };
+  add(pose->GetPoints() ? pose->GetPoints()->GetData() : nullptr);
+  for (vtkCellArray* cells : { pose->GetVerts(), pose->GetLines(), pose->GetPolys(), pose->GetStrips() })
+  {
+    add(cells ? cells->GetOffsetsArray() : nullptr);
+    add(cells ? cells->GetConnectivityArray() : nullptr);
+  }
+  return stamps;
+}
+
+bool PolyDataMorph::Matches(const std::vector<Stamp>& stamps, vtkPolyData* pose)
+{
+  const std::vector<Stamp> now = StampsOf(pose);
+  if (now.size() != stamps.size())
+  {
+    return false;
+  }
+  for (size_t k = 0; k < now.size(); ++k)
+  {
+    vtkDataArray* a = now[k].Array;
+    vtkDataArray* b = stamps[k].Array;
+    if (a == b)
+    {
+      if (a && a->GetMTime() != stamps[k].Time)
+      {
+        return false; // changed in place
+      }
+      continue;
+    }
+    // Another array (a shallow copy's, a re-read file's): the same values?
+    if (!a || !b || b->GetMTime() != stamps[k].Time || a->GetDataType() != b->GetDataType() ||
+      a->GetNumberOfValues() != b->GetNumberOfValues() ||
+      a->GetNumberOfComponents() != b->GetNumberOfComponents() ||
+      std::memcmp(a->GetVoidPointer(0), b->GetVoidPointer(0),
+        static_cast<size_t>(a->GetNumberOfValues()) * a->GetDataTypeSize()) != 0)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
 bool PolyDataMorph::Prepare(vtkPolyData* source, vtkPolyData* target, const MorphOptions& options,
   const PoseNames& names, const ProgressCallback& progress)
 {
-  if (this->Ready && this->Source == source && this->Target == target && this->SourceTime == source->GetMTime() &&
-    this->TargetTime == target->GetMTime() && this->Options == options)
+  if (this->Ready && this->Options == options && Matches(this->SourceStamps, source) &&
+    Matches(this->TargetStamps, target))
   {
     return false;
   }
   this->Ready = false;
-  this->Pairs.clear();
   this->Warning.clear();
-  this->SourceData = nullptr;
+  this->SourceStamps.clear();
+  this->TargetStamps.clear();
   this->Morph.Setup(PosePoints(source), PosePoints(target), PoseCells(source, target, names), options, progress);
-  std::vector<std::string> unpaired;
-  this->PairArrays(source->GetPointData(), target->GetPointData(), vtkDataObject::FIELD_ASSOCIATION_POINTS, names,
-    unpaired);
-  this->PairArrays(source->GetCellData(), target->GetCellData(), vtkDataObject::FIELD_ASSOCIATION_CELLS, names,
-    unpaired);
+  ++this->Setups;
+  const std::string unpaired = UnpairedArrays(source, target, names);
   if (!unpaired.empty())
   {
-    std::ostringstream msg;
-    msg << "not interpolated, taken from " << names.Source << ": ";
-    for (size_t k = 0; k < unpaired.size(); ++k)
-    {
-      msg << (k ? "; " : "") << unpaired[k];
-    }
-    this->Warning = msg.str();
+    this->Warning = "not interpolated, taken from " + names.Source + ": " + unpaired;
   }
-  this->SourceData = vtkSmartPointer<vtkPolyData>::New();
-  this->SourceData->ShallowCopy(source);
   this->Options = options;
-  this->Source = source;
-  this->Target = target;
-  this->SourceTime = source->GetMTime();
-  this->TargetTime = target->GetMTime();
+  this->SourceStamps = StampsOf(source);
+  this->TargetStamps = StampsOf(target);
   this->Ready = true;
   return true;
 }
 
-void PolyDataMorph::PairArrays(vtkDataSetAttributes* from, vtkDataSetAttributes* to, int association,
-  const PoseNames& names, std::vector<std::string>& unpaired)
-{
-  const char* kind = AssociationName(association);
-  for (int k = 0; k < from->GetNumberOfArrays(); ++k)
-  {
-    vtkDataArray* a = from->GetArray(k);
-    const char* name = a ? a->GetName() : nullptr;
-    // Unnamed arrays cannot be matched; the morph's own arrays and the
-    // source's normals are rewritten anyway.
-    if (!name || !std::strcmp(name, DeviationArrayName) || !std::strcmp(name, SpreadArrayName) ||
-      a == from->GetNormals())
-    {
-      continue;
-    }
-    vtkDataArray* b = to->GetArray(name);
-    std::ostringstream why;
-    if (!b)
-    {
-      why << "missing in " << names.Target;
-    }
-    else if (b->GetDataType() != a->GetDataType() || b->GetNumberOfComponents() != a->GetNumberOfComponents() ||
-      b->GetNumberOfTuples() != a->GetNumberOfTuples())
-    {
-      why << a->GetDataTypeAsString() << " x " << a->GetNumberOfComponents() << " here, "
-          << b->GetDataTypeAsString() << " x " << b->GetNumberOfComponents() << " in " << names.Target;
-    }
-    else if (!IsReal(a) || !IsReal(b))
-    {
-      if (!SameValues(a, b))
-      {
-        why << a->GetDataTypeAsString() << " values that differ; only float and double arrays are interpolated";
-      }
-    }
-    else
-    {
-      this->Pairs.push_back({ association, name, a, b });
-    }
-    if (!why.str().empty())
-    {
-      unpaired.push_back(std::string(kind) + " array '" + name + "' (" + why.str() + ")");
-    }
-  }
-}
-
-void PolyDataMorph::Write(double t, const FramePlacement& placement, vtkPolyData* output,
-  const ProgressCallback& progress)
+void PolyDataMorph::Write(double t, vtkPolyData* source, vtkPolyData* target, const FramePlacement& placement,
+  vtkPolyData* output, const ProgressCallback& progress) const
 {
   MorphFrame frame = this->Morph.Evaluate(t, progress);
   if (placement.InterpolateRigidMotion)
   {
     this->Morph.Placement().Apply(t, frame.Positions);
   }
-  vtkPolyData* source = this->SourceData;
   output->ShallowCopy(source);
   vtkNew<vtkPoints> points;
   points->SetDataType(placement.Precision == vtkAlgorithm::DEFAULT_PRECISION ? source->GetPoints()->GetDataType()
@@ -355,27 +467,7 @@ void PolyDataMorph::Write(double t, const FramePlacement& placement, vtkPolyData
   output->GetCellData()->SetNormals(nullptr);
 
   // Arrays follow the poses between them and hold their ends beyond.
-  const double s = std::min(1.0, std::max(0.0, t));
-  for (const ArrayPair& pair : this->Pairs)
-  {
-    vtkDataSetAttributes* to = pair.Association == vtkDataObject::FIELD_ASSOCIATION_POINTS
-      ? static_cast<vtkDataSetAttributes*>(output->GetPointData())
-      : output->GetCellData();
-    int index = -1;
-    to->GetAbstractArray(pair.Name.c_str(), index);
-    const int active = index >= 0 ? to->IsArrayAnAttribute(index) : -1;
-    vtkSmartPointer<vtkDataArray> blended = pair.From->GetDataType() == VTK_FLOAT
-      ? Blend(vtkFloatArray::SafeDownCast(pair.From), vtkFloatArray::SafeDownCast(pair.To), s)
-      : Blend(vtkDoubleArray::SafeDownCast(pair.From), vtkDoubleArray::SafeDownCast(pair.To), s);
-    if (active >= 0)
-    {
-      to->SetAttribute(blended, active);
-    }
-    else
-    {
-      to->AddArray(blended);
-    }
-  }
+  BlendArrays(source, target, std::min(1.0, std::max(0.0, t)), output);
 
   auto addArray = [](vtkDataSetAttributes* to, const char* name, const Eigen::VectorXd& values) {
     vtkNew<vtkDoubleArray> a;

@@ -19,7 +19,9 @@
 
 #include "vtkPolyData.h"
 
+class vtkDataSet;
 class vtkDataSetAttributes;
+class vtkPointSet;
 
 namespace imorph
 {
@@ -49,17 +51,21 @@ extern const char* const SpreadArrayName;
 class PolyDataMorph
 {
 public:
-  /// Sets the morph up for these poses unless it already is (the same
-  /// objects, unmodified, the same options). Returns whether it set up.
-  /// Throws InputError naming the pose and the offending point or cell.
+  /// Sets the morph up for these poses unless it already is: the same
+  /// options, and poses whose points and cells are the same arrays,
+  /// unmodified, or arrays of the same values (a pipeline that hands over a
+  /// shallow copy or re-reads a file keeps the set-up). Returns whether it
+  /// set up. Throws InputError naming the pose and the offending point or cell.
   bool Prepare(vtkPolyData* source, vtkPolyData* target, const MorphOptions& options, const PoseNames& names,
     const ProgressCallback& progress);
 
   /// S(t) into `output`: the source's cells, point order and arrays, its
   /// floating-point arrays interpolated linearly toward the target's (at t
   /// clamped to [0, 1]), the deviation and spread arrays, and field data
-  /// "MorphTime" and the method's statistics.
-  void Write(double t, const FramePlacement& placement, vtkPolyData* output, const ProgressCallback& progress);
+  /// "MorphTime" and the method's statistics. `source` and `target` are the
+  /// poses Prepare was last given (or poses it found the same).
+  void Write(double t, vtkPolyData* source, vtkPolyData* target, const FramePlacement& placement,
+    vtkPolyData* output, const ProgressCallback& progress) const;
 
   /// The arrays Prepare found that cannot be interpolated and come from the
   /// source instead, as one sentence ("" when there are none).
@@ -68,25 +74,25 @@ public:
   bool IsReady() const { return this->Ready; }
   const IsometricMorphCore& Core() const { return this->Morph; }
 
-private:
-  /// One array of the source and its partner in the target (null: copied).
-  struct ArrayPair
-  {
-    int Association; // vtkDataObject::FIELD_ASSOCIATION_POINTS or _CELLS
-    std::string Name;
-    vtkSmartPointer<vtkDataArray> From, To;
-  };
-  void PairArrays(vtkDataSetAttributes* from, vtkDataSetAttributes* to, int association, const PoseNames& names,
-    std::vector<std::string>& unpaired);
+  /// The setups run so far (each one is the whole per-pair cost).
+  int NumberOfSetups() const { return this->Setups; }
 
-  IsometricMorphCore Morph;
+private:
+  /// An array the morph was set up from, and its modification time then.
+  struct Stamp
+  {
+    vtkSmartPointer<vtkDataArray> Array;
+    vtkMTimeType Time = 0;
+  };
+  static std::vector<Stamp> StampsOf(vtkPolyData* pose);
+  static bool Matches(const std::vector<Stamp>& stamps, vtkPolyData* pose);
+
+  // The morph is logically const once set up; a frame reuses its storage.
+  mutable IsometricMorphCore Morph;
   bool Ready = false;
+  int Setups = 0;
   MorphOptions Options;
-  vtkPolyData* Source = nullptr; // identity only, never dereferenced
-  vtkPolyData* Target = nullptr;
-  vtkMTimeType SourceTime = 0, TargetTime = 0;
-  vtkSmartPointer<vtkPolyData> SourceData; // kept for the cells and arrays
-  std::vector<ArrayPair> Pairs;
+  std::vector<Stamp> SourceStamps, TargetStamps;
   std::string Warning;
 };
 
@@ -96,6 +102,18 @@ MorphCells PoseCells(vtkPolyData* source, vtkPolyData* target, const PoseNames& 
 
 /// The points of a vtkPolyData as the core's matrix.
 Points PosePoints(vtkPolyData* pose);
+
+/// Every float or double point and cell array of `source` with a partner of
+/// the same name, type and shape in `target`, blended at t into `output`
+/// (which shares the source's arrays; attributes stay attributes).
+void BlendArrays(vtkDataSet* source, vtkDataSet* target, double t, vtkDataSet* output);
+
+/// The arrays BlendArrays leaves as the source's, as one sentence ("" if none).
+std::string UnpairedArrays(vtkDataSet* source, vtkDataSet* target, const PoseNames& names);
+
+/// The linear blend of two point sets with the same points (points and
+/// arrays, t clamped to [0, 1]): what a block that cannot be morphed gets.
+void BlendPointSets(vtkPointSet* source, vtkPointSet* target, double t, vtkPointSet* output);
 
 /// Appends a one-value double array to field data.
 void AddFieldValue(vtkPolyData* data, const char* name, double value);

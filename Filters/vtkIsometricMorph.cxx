@@ -172,7 +172,7 @@ int vtkIsometricMorph::RequestData(vtkInformation* vtkNotUsed(request),
     }
     // Without extrapolation the morph holds its end poses outside [0, 1].
     const double s = this->Extrapolate ? t : std::min(1.0, std::max(0.0, t));
-    morph.Write(s, imorph::FramePlacementOf(this), output,
+    morph.Write(s, source, target, imorph::FramePlacementOf(this), output,
       [&](double v) { return progress(setUp ? 0.5 + 0.5 * v : v); });
     output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), s);
   }

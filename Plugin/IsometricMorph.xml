@@ -1,60 +1,9 @@
 <ServerManagerConfiguration>
-  <ProxyGroup name="filters">
-    <SourceProxy name="IsometricMorph"
-                 class="vtkIsometricMorph"
-                 label="Isometric Morph">
-      <Documentation
-        long_help="Morph between two poses of one triangle mesh as isometrically as possible."
-        short_help="Isometric morph of two poses.">
-        Isometric Morph produces the in-between pose S(t) of two poses of
-        the same triangle mesh (same points, same triangles in the same
-        order) or skeleton, moving as isometrically as possible, after
-        Wuhrer et al., "Morphing of Triangular Meshes in Shape Space". The
-        target is aligned rigidly onto the source. The default method,
-        Refined, starts from the deformation-gradient morph and refines it
-        toward triangles whose edge lengths are the linearly interpolated
-        ones; ShapeSpace is the paper's own morph, Linear the plain blend.
-        Skeletons (line cells) are morphed exactly in the paper's skeleton
-        shape space. The filter reports time steps on [0, 1]: play the
-        animation to play the morph. The output is the source with its
-        points at S(t), the cell array EdgeLengthDeviation (each cell's
-        largest relative deviation from the interpolated lengths), the point
-        array ReconstructionSpread (how far a point's copies or candidates
-        disagree, ShapeSpace only) and field data: MorphTime, and what the
-        method counted (ClampedPlacements; for the Paper reconstruction
-        MaxCandidatesPerPoint, TotalCandidates, StoredCandidates and
-        CandidatesMerged).
-      </Documentation>
-
-      <!-- Input ports: the source pose and the target pose. -->
-      <InputProperty name="Input" port_index="0" command="SetInputConnection">
-        <ProxyGroupDomain name="groups">
-          <Group name="sources"/>
-          <Group name="filters"/>
-        </ProxyGroupDomain>
-        <DataTypeDomain name="input_type">
-          <DataType value="vtkPolyData"/>
-        </DataTypeDomain>
-        <Documentation>
-          The source pose (t = 0): a triangle mesh, or a skeleton made of
-          line cells forming a tree.
-        </Documentation>
-      </InputProperty>
-      <InputProperty name="Target" port_index="1" command="SetInputConnection">
-        <ProxyGroupDomain name="groups">
-          <Group name="sources"/>
-          <Group name="filters"/>
-        </ProxyGroupDomain>
-        <DataTypeDomain name="input_type">
-          <DataType value="vtkPolyData"/>
-        </DataTypeDomain>
-        <Documentation>
-          The target pose (t = 1): the same mesh as Input (same number of
-          points, same triangles in the same order) in another pose.
-        </Documentation>
-      </InputProperty>
-
-      <!-- Settings. -->
+  <!-- The settings both filters share (vtkIsometricMorph and
+       vtkIsometricTemporalInterpolator declare the same Set methods): one
+       definition, inherited by each filter's proxy. -->
+  <ProxyGroup name="internal_filters">
+    <SourceProxy name="IsometricMorphSettings" class="vtkIsometricMorph">
       <IntVectorProperty name="Method" command="SetMethod"
                          number_of_elements="1" default_values="3">
         <EnumerationDomain name="enum">
@@ -171,22 +120,6 @@
           values. Off: the morph holds its end poses.
         </Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="NumberOfTimeSteps" command="SetNumberOfTimeSteps"
-                         number_of_elements="1" default_values="21">
-        <IntRangeDomain name="range" min="2" max="100000"/>
-        <Documentation>
-          Number of time steps reported to the animation, evenly spaced on
-          [0, 1]. Any time in between can still be requested.
-        </Documentation>
-      </IntVectorProperty>
-      <DoubleVectorProperty name="MorphTime" command="SetMorphTime"
-                            number_of_elements="1" default_values="0.5">
-        <DoubleRangeDomain name="range" min="0" max="1"/>
-        <Documentation>
-          The morph parameter used only when the pipeline requests no time
-          (the animation time is used otherwise).
-        </Documentation>
-      </DoubleVectorProperty>
       <IntVectorProperty name="ArcWeights" command="SetArcWeights"
                          number_of_elements="1" default_values="0"
                          panel_visibility="advanced">
@@ -235,6 +168,83 @@
           Precision of the output points.
         </Documentation>
       </IntVectorProperty>
+    </SourceProxy>
+  </ProxyGroup>
+
+  <ProxyGroup name="filters">
+    <SourceProxy name="IsometricMorph"
+                 class="vtkIsometricMorph"
+                 label="Isometric Morph"
+                 base_proxygroup="internal_filters"
+                 base_proxyname="IsometricMorphSettings">
+      <Documentation
+        long_help="Morph between two poses of one triangle mesh as isometrically as possible."
+        short_help="Isometric morph of two poses.">
+        Isometric Morph produces the in-between pose S(t) of two poses of
+        the same triangle mesh (same points, same triangles in the same
+        order) or skeleton, moving as isometrically as possible, after
+        Wuhrer et al., "Morphing of Triangular Meshes in Shape Space". The
+        target is aligned rigidly onto the source. The default method,
+        Refined, starts from the deformation-gradient morph and refines it
+        toward triangles whose edge lengths are the linearly interpolated
+        ones; ShapeSpace is the paper's own morph, Linear the plain blend.
+        Skeletons (line cells) are morphed exactly in the paper's skeleton
+        shape space. The filter reports time steps on [0, 1]: play the
+        animation to play the morph. The output is the source with its
+        points at S(t), the cell array EdgeLengthDeviation (each cell's
+        largest relative deviation from the interpolated lengths), the point
+        array ReconstructionSpread (how far a point's copies or candidates
+        disagree, ShapeSpace only) and field data: MorphTime, and what the
+        method counted (ClampedPlacements; for the Paper reconstruction
+        MaxCandidatesPerPoint, TotalCandidates, StoredCandidates and
+        CandidatesMerged).
+      </Documentation>
+
+      <!-- Input ports: the source pose and the target pose. -->
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>
+          The source pose (t = 0): a triangle mesh, or a skeleton made of
+          line cells forming a tree.
+        </Documentation>
+      </InputProperty>
+      <InputProperty name="Target" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>
+          The target pose (t = 1): the same mesh as Input (same number of
+          points, same triangles in the same order) in another pose.
+        </Documentation>
+      </InputProperty>
+
+      <!-- Settings. -->
+      <IntVectorProperty name="NumberOfTimeSteps" command="SetNumberOfTimeSteps"
+                         number_of_elements="1" default_values="21">
+        <IntRangeDomain name="range" min="2" max="100000"/>
+        <Documentation>
+          Number of time steps reported to the animation, evenly spaced on
+          [0, 1]. Any time in between can still be requested.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MorphTime" command="SetMorphTime"
+                            number_of_elements="1" default_values="0.5">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>
+          The morph parameter used only when the pipeline requests no time
+          (the animation time is used otherwise).
+        </Documentation>
+      </DoubleVectorProperty>
 
       <!-- Information properties: the time steps the animation plays. -->
       <DoubleVectorProperty name="TimestepValues" information_only="1"
@@ -264,6 +274,110 @@
         <Property name="NumberOfTimeSteps"/>
       </PropertyGroup>
       <PropertyGroup label="Advanced">
+        <Property name="ArcWeights"/>
+        <Property name="CandidateBudget"/>
+        <Property name="RootPoint"/>
+        <Property name="OutputPointsPrecision"/>
+      </PropertyGroup>
+
+      <Hints>
+        <ShowInMenu category="Temporal"/>
+      </Hints>
+    </SourceProxy>
+    <SourceProxy name="IsometricTemporalInterpolator"
+                 class="vtkIsometricTemporalInterpolator"
+                 label="Isometric Temporal Interpolator"
+                 base_proxygroup="internal_filters"
+                 base_proxyname="IsometricMorphSettings">
+      <Documentation
+        long_help="Play a series of keyframe poses of one mesh or skeleton with isometric in-betweens."
+        short_help="Temporal Interpolator that keeps lengths.">
+        Isometric Temporal Interpolator is the Temporal Interpolator for
+        poses: its input is a series of keyframes (a .pvd, a file series,
+        any reader with time steps) that are poses of one triangle mesh or
+        skeleton. Between two keyframes it outputs the isometric morph of
+        Isometric Morph between them, each in its own place; at a
+        keyframe's time, exactly that keyframe. Float and double point and
+        cell arrays are interpolated linearly. Multiblock input: each block
+        is morphed on its own; a block that is neither a surface nor a
+        skeleton (a point cloud, a volume mesh) is blended linearly, with a
+        warning. The setup of the two most recent segments is kept, so
+        playing forward costs one setup per segment. Field data Segment and
+        MorphTime say which segment and where in it.
+      </Documentation>
+
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type" composite_data_supported="1">
+          <DataType value="vtkPolyData"/>
+          <DataType value="vtkDataObjectTree"/>
+        </DataTypeDomain>
+        <Documentation>
+          The keyframes: a temporal series of poses of one triangle mesh or
+          skeleton (polydata, or multiblock of them).
+        </Documentation>
+      </InputProperty>
+
+      <DoubleVectorProperty name="DiscreteTimeStepInterval" command="SetDiscreteTimeStepInterval"
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>
+          If above 0, the output time steps are the first keyframe's time
+          plus multiples of this interval, up to the last keyframe, and
+          ResampleFactor is ignored.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ResampleFactor" command="SetResampleFactor"
+                         number_of_elements="1" default_values="10">
+        <IntRangeDomain name="range" min="0" max="100000"/>
+        <Documentation>
+          Output time steps per segment between two keyframes (the last
+          keyframe is included). 0, with DiscreteTimeStepInterval 0, gives
+          continuous time: any time can be requested.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfCachedSegments" command="SetNumberOfCachedSegments"
+                         number_of_elements="1" default_values="2">
+        <IntRangeDomain name="range" min="2" max="1000"/>
+        <Documentation>
+          How many recently used segments keep their setup (alignment,
+          encoding, factorisation; about 1.5 KB per triangle each at most).
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="TimestepValues" information_only="1"
+                            repeatable="1">
+        <TimeStepsInformationHelper/>
+        <Documentation>
+          The resampled time steps, reported to the animation.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TimeRange" information_only="1">
+        <TimeRangeInformationHelper/>
+        <Documentation>
+          The keyframes' time range.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <PropertyGroup label="Time">
+        <Property name="ResampleFactor"/>
+        <Property name="DiscreteTimeStepInterval"/>
+        <Property name="Extrapolate"/>
+      </PropertyGroup>
+      <PropertyGroup label="Morph">
+        <Property name="Method"/>
+        <Property name="RefinementIterations"/>
+        <Property name="NormalWeight"/>
+        <Property name="Reconstruction"/>
+        <Property name="StitchingWeights"/>
+        <Property name="Alignment"/>
+        <Property name="InterpolateRigidMotion"/>
+      </PropertyGroup>
+      <PropertyGroup label="Advanced">
+        <Property name="NumberOfCachedSegments"/>
         <Property name="ArcWeights"/>
         <Property name="CandidateBudget"/>
         <Property name="RootPoint"/>

@@ -4,6 +4,7 @@ set(vtk_tests
   TestMorphBadInput
   TestMorphTimeSteps
   TestPosesInPlace
+  TestTemporalInterpolator
   TestSkeletonMorph)
 foreach (test IN LISTS vtk_tests)
   add_executable(${test} ${test}.cxx)

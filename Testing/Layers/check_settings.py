@@ -16,7 +16,7 @@ import xml.etree.ElementTree as ET
 
 def constants(header):
     """The enumerators of the header's enums, by name."""
-    values = {"VTK_ID_MAX": None, "SINGLE_PRECISION": 0, "DOUBLE_PRECISION": 1, "DEFAULT_PRECISION": 2}
+    values = {"VTK_ID_MAX": None, "VTK_DOUBLE_MAX": None, "SINGLE_PRECISION": 0, "DOUBLE_PRECISION": 1, "DEFAULT_PRECISION": 2}
     for name, value in re.findall(r"^\s*([A-Z_]+)\s*=\s*(\d+)", header, re.M):
         values[name] = int(value)
     return values
@@ -31,7 +31,7 @@ def number(text, names):
 
 def check_proxy(proxy, header, sources, names, problems):
     clamps = {m[0]: (number(m[1], names), number(m[2], names)) for m in
-              re.findall(r"vtkSetClampMacro\((\w+),\s*\w+,\s*(-?[\w.:]+),\s*(-?[\w.:]+)\)", header)}
+              re.findall(r"vtkSetClampMacro\(\s*(\w+),\s*\w+,\s*(-?[\w.:]+),\s*(-?[\w.:]+)\)", header)}
     plain = set(re.findall(r"vtkSetMacro\((\w+),", header))
     printed = set(re.findall(r'os << indent << "(\w+): "', sources))
     checked = 0
@@ -76,7 +76,22 @@ def main(xml_path, *filters):
     for header, _ in classes.values():
         names.update(constants(header))
     problems, checked = [], 0
-    proxies = {p.get("name"): p for p in ET.parse(xml_path).getroot().iter("SourceProxy")}
+    root = ET.parse(xml_path).getroot()
+    # A proxy's properties include its base proxy's (base_proxyname); base
+    # proxies of internal groups are checked through the proxies built on them.
+    every = {p.get("name"): p for p in root.iter("SourceProxy")}
+    internal = {p.get("name") for g in root.iter("ProxyGroup") if g.get("name").startswith("internal")
+                for p in g.iter("SourceProxy")}
+    proxies = {}
+    for name, p in every.items():
+        if name in internal:
+            continue
+        merged = ET.Element("SourceProxy", {"name": name})
+        base = p.get("base_proxyname")
+        if base:
+            merged.extend(list(every[base]))
+        merged.extend(list(p))
+        proxies[name] = merged
     for name in sorted(set(proxies) | set(classes)):
         if name not in classes:
             problems.append("proxy %s: no header given to check it against" % name)

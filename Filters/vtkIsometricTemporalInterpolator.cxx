@@ -1,0 +1,497 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkIsometricTemporalInterpolator.h"
+
+#include "MorphSettings.h"
+#include "PolyDataMorph.h"
+
+#include "vtkCellData.h"
+#include "vtkDataObjectTree.h"
+#include "vtkDataObjectTreeIterator.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPointSet.h"
+#include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <algorithm>
+#include <cmath>
+#include <list>
+#include <set>
+#include <sstream>
+
+vtkStandardNewMacro(vtkIsometricTemporalInterpolator);
+
+namespace
+{
+// What a requested time asks of the keyframes: one keyframe as it is, or
+// the morph of segment k at its local time.
+struct TimePlan
+{
+  int Keyframe = -1; // >= 0: output this keyframe exactly
+  int Segment = -1;  // else the segment [tau_k, tau_k+1]
+  double Local = 0.0;
+};
+
+TimePlan PlanFor(const std::vector<double>& taus, double time, bool extrapolate)
+{
+  TimePlan plan;
+  const int n = static_cast<int>(taus.size());
+  if (n == 0)
+  {
+    return plan;
+  }
+  // Times computed from the keyframes' (ResampleFactor's j = 0) hit them
+  // exactly; allow only round-off from elsewhere.
+  const double slack = 1e-12 * std::max(1.0, std::abs(taus.back() - taus.front()));
+  for (int k = 0; k < n; ++k)
+  {
+    if (std::abs(time - taus[k]) <= slack)
+    {
+      plan.Keyframe = k;
+      return plan;
+    }
+  }
+  if (n == 1 || (!extrapolate && (time < taus.front() || time > taus.back())))
+  {
+    plan.Keyframe = time < taus.front() ? 0 : n - 1;
+    return plan;
+  }
+  int k = static_cast<int>(std::upper_bound(taus.begin(), taus.end(), time) - taus.begin()) - 1;
+  k = std::min(std::max(k, 0), n - 2); // before the first or after the last: its end segment
+  plan.Segment = k;
+  plan.Local = (time - taus[k]) / (taus[k + 1] - taus[k]);
+  return plan;
+}
+
+std::string KeyframeName(int k, double tau)
+{
+  std::ostringstream name;
+  name << "keyframe " << k << " (time " << tau << ")";
+  return name.str();
+}
+
+// A keyframe as the output at its own time: exactly its points and arrays,
+// with zero deviation so that the colouring stays on through the series.
+void WriteKeyframe(vtkPolyData* keyframe, vtkPolyData* output)
+{
+  output->ShallowCopy(keyframe);
+  auto zeros = [](const char* name, vtkIdType n) {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name);
+    a->SetNumberOfValues(n);
+    a->Fill(0.0);
+    return a;
+  };
+  output->GetCellData()->AddArray(zeros(imorph::DeviationArrayName, keyframe->GetNumberOfCells()));
+  output->GetPointData()->AddArray(zeros(imorph::SpreadArrayName, keyframe->GetNumberOfPoints()));
+  vtkNew<vtkFieldData> fd;
+  fd->ShallowCopy(keyframe->GetFieldData());
+  output->SetFieldData(fd);
+}
+
+// Whether a leaf is what the morph takes: polydata with triangles or lines.
+bool IsMorphable(vtkDataObject* leaf)
+{
+  auto* pd = vtkPolyData::SafeDownCast(leaf);
+  return pd && (pd->GetNumberOfPolys() > 0 || pd->GetNumberOfLines() > 0 || pd->GetNumberOfStrips() > 0);
+}
+}
+
+// The cached segment setups, one per (segment, leaf), the most recently
+// used segments first.
+struct vtkIsometricTemporalInterpolator::Internals
+{
+  std::vector<double> Taus;
+  struct Entry
+  {
+    int Segment;
+    unsigned int Leaf;
+    imorph::PolyDataMorph Morph;
+  };
+  std::list<Entry> Cache;
+  std::vector<int> RecentSegments;
+  int Setups = 0;
+  // Warnings already given since the input or a setting last changed.
+  std::set<std::string> Warned;
+
+  imorph::PolyDataMorph& MorphFor(int segment, unsigned int leaf, int keep)
+  {
+    this->RecentSegments.erase(
+      std::remove(this->RecentSegments.begin(), this->RecentSegments.end(), segment), this->RecentSegments.end());
+    this->RecentSegments.insert(this->RecentSegments.begin(), segment);
+    if (static_cast<int>(this->RecentSegments.size()) > keep)
+    {
+      this->RecentSegments.resize(keep);
+    }
+    this->Cache.remove_if([&](const Entry& e) {
+      return std::find(this->RecentSegments.begin(), this->RecentSegments.end(), e.Segment) ==
+        this->RecentSegments.end();
+    });
+    for (Entry& e : this->Cache)
+    {
+      if (e.Segment == segment && e.Leaf == leaf)
+      {
+        return e.Morph;
+      }
+    }
+    this->Cache.emplace_back();
+    this->Cache.back().Segment = segment;
+    this->Cache.back().Leaf = leaf;
+    return this->Cache.back().Morph;
+  }
+};
+
+//------------------------------------------------------------------------------
+vtkIsometricTemporalInterpolator::vtkIsometricTemporalInterpolator()
+  : Internal(new Internals)
+{
+  this->SetNumberOfInputPorts(1);
+  this->SetNumberOfOutputPorts(1);
+  // Keep the keyframes of the current and the next segment: playing forward
+  // then reads every keyframe once.
+  this->CacheData = true;
+  this->NumberOfCacheEntries = 3;
+}
+
+//------------------------------------------------------------------------------
+vtkIsometricTemporalInterpolator::~vtkIsometricTemporalInterpolator() = default;
+
+//------------------------------------------------------------------------------
+int vtkIsometricTemporalInterpolator::GetNumberOfSegmentSetups() const
+{
+  return this->Internal->Setups;
+}
+
+//------------------------------------------------------------------------------
+int vtkIsometricTemporalInterpolator::FillInputPortInformation(int, vtkInformation* info)
+{
+  // Polydata or a tree of blocks; a composite input is not split by the
+  // executive, so that each leaf keeps its own cache here.
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObjectTree");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkIsometricTemporalInterpolator::FillOutputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkDataObject");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkIsometricTemporalInterpolator::RequestDataObject(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // The output is of the input's type (polydata, multiblock, ...).
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
+  if (!input)
+  {
+    return 0;
+  }
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkDataObject* output = vtkDataObject::GetData(outInfo);
+  if (!output || !output->IsA(input->GetClassName()))
+  {
+    vtkSmartPointer<vtkDataObject> made = vtkSmartPointer<vtkDataObject>::Take(input->NewInstance());
+    outInfo->Set(vtkDataObject::DATA_OBJECT(), made);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkIsometricTemporalInterpolator::RequestInformation(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  std::vector<double>& taus = this->Internal->Taus;
+  taus.clear();
+  this->Internal->Warned.clear();
+  if (inInfo->Has(vtkStreamingDemandDrivenPipeline::TIME_STEPS()))
+  {
+    const double* steps = inInfo->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+    taus.assign(steps, steps + inInfo->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()));
+  }
+  if (taus.empty())
+  {
+    // Reported in Execute, where the output can be left empty.
+    outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+    outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+    return 1;
+  }
+  const double range[2] = { taus.front(), taus.back() };
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
+  std::vector<double> steps;
+  if (this->DiscreteTimeStepInterval > 0.0)
+  {
+    const double span = range[1] - range[0];
+    const int count = static_cast<int>(std::floor(span / this->DiscreteTimeStepInterval * (1.0 + 1e-12)));
+    for (int i = 0; i <= count; ++i)
+    {
+      steps.push_back(range[0] + i * this->DiscreteTimeStepInterval);
+    }
+  }
+  else if (this->ResampleFactor > 0)
+  {
+    for (size_t k = 0; k + 1 < taus.size(); ++k)
+    {
+      for (int j = 0; j < this->ResampleFactor; ++j)
+      {
+        steps.push_back(j == 0 ? taus[k] : taus[k] + j * (taus[k + 1] - taus[k]) / this->ResampleFactor);
+      }
+    }
+    steps.push_back(taus.back());
+  }
+  if (steps.empty())
+  {
+    outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS()); // continuous time
+  }
+  else
+  {
+    outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), steps.data(), static_cast<int>(steps.size()));
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkIsometricTemporalInterpolator::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  const std::vector<double>& taus = this->Internal->Taus;
+  if (taus.empty())
+  {
+    // A static input: ask for it once, as it is.
+    const double now = 0.0;
+    inInfo->Set(vtkMultiTimeStepAlgorithm::UPDATE_TIME_STEPS(), &now, 1);
+    return 1;
+  }
+  const double time = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())
+    ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())
+    : taus.front();
+  const TimePlan plan = PlanFor(taus, std::isfinite(time) ? time : taus.front(), this->Extrapolate);
+  if (plan.Keyframe >= 0)
+  {
+    inInfo->Set(vtkMultiTimeStepAlgorithm::UPDATE_TIME_STEPS(), &taus[plan.Keyframe], 1);
+  }
+  else
+  {
+    inInfo->Set(vtkMultiTimeStepAlgorithm::UPDATE_TIME_STEPS(), &taus[plan.Segment], 2);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkIsometricTemporalInterpolator::Execute(vtkInformation*,
+  const std::vector<vtkSmartPointer<vtkDataObject>>& inputs, vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkDataObject* output = vtkDataObject::GetData(outInfo);
+  Internals& in = *this->Internal;
+  output->Initialize();
+  if (in.Taus.empty())
+  {
+    vtkErrorMacro(<< "Input has no time steps: give a series of poses of one mesh or skeleton (a .pvd, a file "
+                  << "series, a reader with time steps); for two static poses use Isometric Morph");
+    return 1;
+  }
+  const double time = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())
+    ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())
+    : in.Taus.front();
+  if (!std::isfinite(time))
+  {
+    vtkErrorMacro(<< "the requested time " << time << " is not finite");
+    return 1;
+  }
+  const TimePlan plan = PlanFor(in.Taus, time, this->Extrapolate);
+  const size_t wanted = plan.Keyframe >= 0 ? 1 : 2;
+  if (inputs.size() != wanted || !inputs[0] || (wanted == 2 && !inputs[1]))
+  {
+    vtkErrorMacro(<< "the input delivered " << inputs.size() << " keyframes where " << wanted << " were asked");
+    return 1;
+  }
+  const int first = plan.Keyframe >= 0 ? plan.Keyframe : plan.Segment;
+  const imorph::PoseNames names{ KeyframeName(first, in.Taus[first]),
+    wanted == 2 ? KeyframeName(first + 1, in.Taus[first + 1]) : std::string() };
+  const imorph::MorphOptions options = imorph::MorphOptionsOf(this);
+  const imorph::FramePlacement placement = imorph::FramePlacementOf(this);
+  std::vector<std::string> warnings;
+
+  // One leaf: the keyframe itself, its segment's morph, or a linear blend
+  // for what cannot be morphed. Throws InputError naming the keyframes.
+  auto leafOutput = [&](vtkDataObject* a, vtkDataObject* b, unsigned int leaf, const std::string& block,
+                      double share, double offset) -> vtkSmartPointer<vtkDataObject> {
+    auto progress = [&](double v) {
+      this->UpdateProgress(offset + share * v);
+      return !this->GetAbortExecute();
+    };
+    vtkSmartPointer<vtkDataObject> out = vtkSmartPointer<vtkDataObject>::Take(a->NewInstance());
+    if (wanted == 1)
+    {
+      if (auto* pd = vtkPolyData::SafeDownCast(a))
+      {
+        WriteKeyframe(pd, vtkPolyData::SafeDownCast(out));
+      }
+      else
+      {
+        out->ShallowCopy(a);
+      }
+      return out;
+    }
+    if (!IsMorphable(a))
+    {
+      auto* pa = vtkPointSet::SafeDownCast(a);
+      auto* pb = vtkPointSet::SafeDownCast(b);
+      if (pa && pb && pa->GetNumberOfPoints() == pb->GetNumberOfPoints())
+      {
+        warnings.push_back(block + " (a " + a->GetClassName() + " without triangles or lines) is interpolated linearly");
+        imorph::BlendPointSets(pa, pb, plan.Local, vtkPointSet::SafeDownCast(out));
+      }
+      else
+      {
+        warnings.push_back(block + " (a " + a->GetClassName() + ") is not interpolated; it holds " + names.Source);
+        out->ShallowCopy(a);
+      }
+      return out;
+    }
+    auto* source = vtkPolyData::SafeDownCast(a);
+    auto* target = vtkPolyData::SafeDownCast(b);
+    if (!target)
+    {
+      throw imorph::InputError(block + " of " + names.Target + " is not polydata where " + names.Source + "'s is");
+    }
+    if (source->GetNumberOfPoints() == 0 && target->GetNumberOfPoints() == 0)
+    {
+      out->ShallowCopy(a); // an empty block stays empty
+      return out;
+    }
+    imorph::PolyDataMorph& morph = in.MorphFor(plan.Segment, leaf, this->NumberOfCachedSegments);
+    const std::string of = block.empty() ? "" : block + " of ";
+    const imorph::PoseNames leafNames{ of + names.Source, of + names.Target };
+    const bool setUp = morph.Prepare(source, target, options, leafNames, [&](double v) { return progress(0.5 * v); });
+    in.Setups += setUp ? 1 : 0;
+    if (!morph.ArrayWarning().empty())
+    {
+      warnings.push_back("arrays " + morph.ArrayWarning());
+    }
+    const double t = plan.Local;
+    morph.Write(t, source, target, placement, vtkPolyData::SafeDownCast(out),
+      [&](double v) { return progress(setUp ? 0.5 + 0.5 * v : v); });
+    return out;
+  };
+
+  try
+  {
+    vtkDataObject* a = inputs[0];
+    vtkDataObject* b = wanted == 2 ? inputs[1].Get() : a;
+    if (auto* treeA = vtkDataObjectTree::SafeDownCast(a))
+    {
+      auto* treeB = vtkDataObjectTree::SafeDownCast(b);
+      if (!treeB)
+      {
+        throw imorph::InputError(names.Target + " is not a composite dataset where " + names.Source + " is");
+      }
+      auto* outTree = vtkDataObjectTree::SafeDownCast(output);
+      outTree->CopyStructure(treeA);
+      vtkSmartPointer<vtkDataObjectTreeIterator> it;
+      it.TakeReference(treeA->NewTreeIterator());
+      it->VisitOnlyLeavesOn();
+      it->SkipEmptyNodesOn();
+      int leaves = 0;
+      for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+      {
+        ++leaves;
+      }
+      int done = 0;
+      for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem(), ++done)
+      {
+        std::ostringstream block;
+        block << "block " << it->GetCurrentFlatIndex();
+        if (it->GetCurrentMetaData() && it->GetCurrentMetaData()->Has(vtkCompositeDataSet::NAME()))
+        {
+          block << " '" << it->GetCurrentMetaData()->Get(vtkCompositeDataSet::NAME()) << "'";
+        }
+        vtkDataObject* leafB = treeB->GetDataSet(it);
+        if (!leafB)
+        {
+          throw imorph::InputError(block.str() + " is missing in " + names.Target +
+            "; every keyframe must have the same blocks");
+        }
+        outTree->SetDataSet(it, leafOutput(it->GetCurrentDataObject(), leafB, it->GetCurrentFlatIndex(),
+                                  block.str(), 1.0 / leaves, static_cast<double>(done) / leaves));
+      }
+    }
+    else
+    {
+      output->ShallowCopy(leafOutput(a, b, 0, "", 1.0, 0.0));
+    }
+  }
+  catch (const imorph::InputError& e)
+  {
+    output->Initialize();
+    vtkErrorMacro(<< e.what());
+    return 1;
+  }
+  catch (const imorph::Aborted&)
+  {
+    output->Initialize();
+    return 1;
+  }
+  catch (const std::exception& e)
+  {
+    output->Initialize();
+    vtkErrorMacro(<< "morph failed: " << e.what());
+    return 1;
+  }
+
+  // Say which segment and where in it; warn once for what cannot be morphed.
+  const int segment = plan.Keyframe >= 0 ? std::min(plan.Keyframe, static_cast<int>(in.Taus.size()) - 2) : plan.Segment;
+  const double local = plan.Keyframe >= 0 ? (plan.Keyframe > segment ? 1.0 : 0.0) : plan.Local;
+  auto stamp = [&](vtkDataObject* d) {
+    vtkNew<vtkDoubleArray> s, l;
+    s->SetName("Segment");
+    s->InsertNextValue(std::max(segment, 0));
+    l->SetName("MorphTime");
+    l->InsertNextValue(local);
+    vtkFieldData* fd = d->GetFieldData();
+    if (!fd)
+    {
+      vtkNew<vtkFieldData> made;
+      d->SetFieldData(made);
+      fd = made;
+    }
+    fd->AddArray(s);
+    fd->AddArray(l);
+  };
+  stamp(output);
+  output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), time);
+  std::ostringstream fresh;
+  for (const std::string& w : warnings)
+  {
+    if (in.Warned.insert(w).second)
+    {
+      fresh << (fresh.tellp() > 0 ? "; " : "") << w;
+    }
+  }
+  if (fresh.tellp() > 0)
+  {
+    vtkWarningMacro(<< fresh.str());
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkIsometricTemporalInterpolator::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "DiscreteTimeStepInterval: " << this->DiscreteTimeStepInterval << "\n";
+  os << indent << "ResampleFactor: " << this->ResampleFactor << "\n";
+  os << indent << "NumberOfCachedSegments: " << this->NumberOfCachedSegments << "\n";
+  imorph::PrintMorphSettings(this, os, indent);
+}

@@ -1,0 +1,361 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkIsometricTemporalInterpolator on a series of keyframes: every keyframe
+// reproduced exactly at its time; between keyframes the two-input filter's
+// output on that pair, bit for bit; the time steps ResampleFactor and
+// DiscreteTimeStepInterval ask for; one setup per segment when played
+// forward, none when scrubbing inside cached segments; clamping and
+// extrapolation outside the keyframes; a multiblock of a mesh, a skeleton
+// and a point cloud (the first two morphed, the third blended, one
+// warning); and clear errors for a static input and mismatched keyframes.
+#include "MorphTestUtilities.h"
+#include "vtkIsometricMorph.h"
+#include "vtkIsometricTemporalInterpolator.h"
+
+#include "vtkCellArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkMultiBlockDataSetAlgorithm.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyDataAlgorithm.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkTransform.h"
+#include "vtkTransformPolyDataFilter.h"
+#include "vtkXMLPolyDataReader.h"
+
+#include <map>
+#include <vector>
+
+namespace
+{
+// A temporal source of keyframes: reports their times and gives, for a
+// requested time, the keyframe at that time (or the nearest).
+template <class Base, class Data>
+class Keyframes : public Base
+{
+public:
+  static Keyframes* New()
+  {
+    auto* k = new Keyframes;
+    k->InitializeObjectBase();
+    return k;
+  }
+  std::map<double, vtkSmartPointer<Data>> Frames;
+  bool ReportTimes = true;
+  int Executions = 0;
+
+protected:
+  Keyframes() { this->SetNumberOfInputPorts(0); }
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector* out) override
+  {
+    std::vector<double> times;
+    for (const auto& f : this->Frames)
+    {
+      times.push_back(f.first);
+    }
+    vtkInformation* info = out->GetInformationObject(0);
+    if (this->ReportTimes)
+    {
+      info->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), times.data(), static_cast<int>(times.size()));
+      const double range[2] = { times.front(), times.back() };
+      info->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
+    }
+    return 1;
+  }
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* out) override
+  {
+    ++this->Executions;
+    vtkInformation* info = out->GetInformationObject(0);
+    double t = this->Frames.begin()->first;
+    if (info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+    {
+      t = info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+    }
+    auto best = this->Frames.begin();
+    for (auto f = this->Frames.begin(); f != this->Frames.end(); ++f)
+    {
+      if (std::abs(f->first - t) < std::abs(best->first - t))
+      {
+        best = f;
+      }
+    }
+    vtkDataObject* output = vtkDataObject::GetData(info);
+    output->ShallowCopy(best->second);
+    output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), best->first);
+    return 1;
+  }
+};
+using PolyKeyframes = Keyframes<vtkPolyDataAlgorithm, vtkPolyData>;
+using BlockKeyframes = Keyframes<vtkMultiBlockDataSetAlgorithm, vtkMultiBlockDataSet>;
+
+vtkSmartPointer<vtkPolyData> Moved(vtkPolyData* pose)
+{
+  vtkNew<vtkTransform> motion;
+  motion->Translate(0.8, -0.4, 0.2);
+  motion->RotateWXYZ(75.0, 0.3, 1.0, 0.2);
+  vtkNew<vtkTransformPolyDataFilter> move;
+  move->SetTransform(motion);
+  move->SetInputData(pose);
+  move->Update();
+  vtkSmartPointer<vtkPolyData> moved = move->GetOutput();
+  return moved;
+}
+
+std::vector<double> TimeSteps(vtkAlgorithm* filter)
+{
+  filter->UpdateInformation();
+  vtkInformation* info = filter->GetOutputInformation(0);
+  std::vector<double> steps;
+  if (info->Has(vtkStreamingDemandDrivenPipeline::TIME_STEPS()))
+  {
+    const double* s = info->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+    steps.assign(s, s + info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()));
+  }
+  return steps;
+}
+
+bool Near(const std::vector<double>& a, const std::vector<double>& b)
+{
+  if (a.size() != b.size())
+  {
+    return false;
+  }
+  for (size_t k = 0; k < a.size(); ++k)
+  {
+    if (std::abs(a[k] - b[k]) > 1e-12)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+std::string List(const std::vector<double>& v)
+{
+  std::string s;
+  for (double x : v)
+  {
+    s += (s.empty() ? "" : " ") + test::Num(x);
+  }
+  return s;
+}
+
+vtkSmartPointer<vtkPolyData> At(vtkAlgorithm* filter, double time)
+{
+  filter->UpdateTimeStep(time);
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->DeepCopy(vtkPolyData::SafeDownCast(filter->GetOutputDataObject(0)));
+  return copy;
+}
+
+// The two-input filter on one pair at a local time.
+vtkSmartPointer<vtkPolyData> PairMorph(vtkPolyData* a, vtkPolyData* b, double t, bool extrapolate = false)
+{
+  vtkNew<vtkIsometricMorph> morph;
+  morph->SetInputData(0, a);
+  morph->SetTargetData(b);
+  morph->SetExtrapolate(extrapolate);
+  morph->UpdateTimeStep(t);
+  vtkSmartPointer<vtkPolyData> out = morph->GetOutput();
+  return out;
+}
+
+double FieldValue(vtkDataObject* d, const char* name)
+{
+  vtkDataArray* a = d->GetFieldData() ? d->GetFieldData()->GetArray(name) : nullptr;
+  return a ? a->GetTuple1(0) : std::nan("");
+}
+
+vtkSmartPointer<vtkPolyData> ReadSkeleton(const char* file)
+{
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName((std::string(ISOMETRICMORPH_DATA_DIR) + "/" + file).c_str());
+  reader->Update();
+  vtkSmartPointer<vtkPolyData> pd = reader->GetOutput();
+  return pd;
+}
+}
+
+int main()
+{
+  // Keyframes at uneven times: the horse at 0, gallop frame 20 at 2, and
+  // frame 1 moved far away at 3 (a segment that is mostly rigid motion).
+  vtkSmartPointer<vtkPolyData> k0 = ReadPose("horse-gallop-0001.ply");
+  vtkSmartPointer<vtkPolyData> k1 = ReadPose("horse-gallop-0020.ply");
+  vtkSmartPointer<vtkPolyData> k2 = Moved(k0);
+  const std::vector<vtkSmartPointer<vtkPolyData>> keys = { k0, k1, k2 };
+  const std::vector<double> taus = { 0.0, 2.0, 3.0 };
+  vtkNew<PolyKeyframes> series;
+  for (size_t k = 0; k < keys.size(); ++k)
+  {
+    series->Frames[taus[k]] = keys[k];
+  }
+
+  vtkNew<vtkIsometricTemporalInterpolator> interp;
+  interp->SetInputConnection(series->GetOutputPort());
+
+  // Time steps.
+  interp->SetResampleFactor(4);
+  const std::vector<double> resampled = TimeSteps(interp);
+  test::Check(Near(resampled, { 0, 0.5, 1, 1.5, 2, 2.25, 2.5, 2.75, 3 }),
+    "ResampleFactor 4: 4 steps per segment and the last keyframe, got " + List(resampled));
+  interp->SetDiscreteTimeStepInterval(0.7);
+  const std::vector<double> discrete = TimeSteps(interp);
+  test::Check(Near(discrete, { 0, 0.7, 1.4, 2.1, 2.8 }),
+    "DiscreteTimeStepInterval 0.7 wins over ResampleFactor, got " + List(discrete));
+  interp->SetDiscreteTimeStepInterval(0.0);
+  interp->SetResampleFactor(0);
+  test::Check(TimeSteps(interp).empty(), "both 0: continuous time, no time steps");
+  const double* range = interp->GetOutputInformation(0)->Get(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+  test::Check(range && range[0] == 0.0 && range[1] == 3.0, "the time range is the keyframes'");
+  interp->SetResampleFactor(4);
+
+  // Keyframes exactly; in between, the two-input filter on the pair.
+  for (size_t k = 0; k < keys.size(); ++k)
+  {
+    vtkSmartPointer<vtkPolyData> out = At(interp, taus[k]);
+    test::Check(SamePointsBitwise(out, keys[k]), "keyframe " + std::to_string(k) + " is reproduced exactly");
+  }
+  const int before = interp->GetNumberOfSegmentSetups();
+  for (double time : { 0.5, 1.0, 1.5, 2.25, 2.5, 2.75 })
+  {
+    const int s = time < 2.0 ? 0 : 1;
+    const double local = (time - taus[s]) / (taus[s + 1] - taus[s]);
+    vtkSmartPointer<vtkPolyData> out = At(interp, time);
+    test::Check(SamePointsBitwise(out, PairMorph(keys[s], keys[s + 1], local)),
+      "at time " + test::Num(time) + " the morph of segment " + std::to_string(s) + " at " + test::Num(local) +
+        ", bit for bit");
+    test::Check(FieldValue(out, "Segment") == s && std::abs(FieldValue(out, "MorphTime") - local) < 1e-15,
+      "field data names segment " + std::to_string(s) + " at time " + test::Num(time));
+  }
+  test::Check(interp->GetNumberOfSegmentSetups() - before == 2,
+    "played forward: one setup per segment, got " + std::to_string(interp->GetNumberOfSegmentSetups() - before));
+  // Scrubbing within the two cached segments costs no setup.
+  for (double time : { 2.6, 0.3, 1.9, 2.1, 0.01 })
+  {
+    At(interp, time);
+  }
+  test::Check(interp->GetNumberOfSegmentSetups() - before == 2, "scrubbing in cached segments: no setup");
+
+  // A whole play-through of the steps, on a fresh filter: one setup per segment.
+  {
+    vtkNew<vtkIsometricTemporalInterpolator> play;
+    play->SetInputConnection(series->GetOutputPort());
+    play->SetResampleFactor(10);
+    for (double time : TimeSteps(play))
+    {
+      play->UpdateTimeStep(time);
+    }
+    test::Check(play->GetNumberOfSegmentSetups() == 2,
+      "21 steps over 2 segments: 2 setups, got " + std::to_string(play->GetNumberOfSegmentSetups()));
+  }
+
+  // Outside the keyframes: clamped, or the end segments continued.
+  test::Check(SamePointsBitwise(At(interp, -1.0), k0), "before the first keyframe: the first keyframe");
+  test::Check(SamePointsBitwise(At(interp, 4.0), k2), "after the last keyframe: the last keyframe");
+  interp->ExtrapolateOn();
+  test::Check(SamePointsBitwise(At(interp, 3.5), PairMorph(k1, k2, 1.5, true)),
+    "extrapolated to 3.5: segment 1 continued to 1.5");
+  test::Check(SamePointsBitwise(At(interp, -0.5), PairMorph(k0, k1, -0.25, true)),
+    "extrapolated to -0.5: segment 0 continued to -0.25");
+  interp->ExtrapolateOff();
+
+  // Multiblock: a mesh, a skeleton and a point cloud.
+  vtkSmartPointer<vtkPolyData> walk0 = ReadSkeleton("skeleton-walk-0000.vtp");
+  vtkSmartPointer<vtkPolyData> walk1 = ReadSkeleton("skeleton-walk-0240.vtp");
+  auto cloud = [](vtkPolyData* pose) {
+    auto c = vtkSmartPointer<vtkPolyData>::New();
+    c->SetPoints(pose->GetPoints());
+    vtkNew<vtkCellArray> verts;
+    for (vtkIdType i = 0; i < pose->GetNumberOfPoints(); ++i)
+    {
+      verts->InsertNextCell(1, &i);
+    }
+    c->SetVerts(verts);
+    return c;
+  };
+  vtkNew<BlockKeyframes> scene;
+  for (int k = 0; k < 2; ++k)
+  {
+    auto blocks = vtkSmartPointer<vtkMultiBlockDataSet>::New();
+    blocks->SetBlock(0, keys[k]);
+    blocks->SetBlock(1, k == 0 ? walk0 : walk1);
+    blocks->SetBlock(2, cloud(keys[k]));
+    blocks->GetMetaData(2u)->Set(vtkCompositeDataSet::NAME(), "markers");
+    scene->Frames[taus[k]] = blocks;
+  }
+  {
+    vtkNew<vtkIsometricTemporalInterpolator> mixed;
+    vtkNew<ErrorCapture> warnings, errors;
+    mixed->AddObserver(vtkCommand::WarningEvent, warnings);
+    mixed->AddObserver(vtkCommand::ErrorEvent, errors);
+    mixed->SetInputConnection(scene->GetOutputPort());
+    for (double time : { 0.5, 1.0, 1.5 })
+    {
+      mixed->UpdateTimeStep(time);
+      auto* out = vtkMultiBlockDataSet::SafeDownCast(mixed->GetOutputDataObject(0));
+      test::Check(out && out->GetNumberOfBlocks() == 3, "the multiblock keeps its 3 blocks");
+      if (!out || out->GetNumberOfBlocks() != 3)
+      {
+        break;
+      }
+      const double t = time / 2.0;
+      test::Check(SamePointsBitwise(vtkPolyData::SafeDownCast(out->GetBlock(0)), PairMorph(k0, k1, t)),
+        "the mesh block is the isometric morph at time " + test::Num(time));
+      test::Check(SamePointsBitwise(vtkPolyData::SafeDownCast(out->GetBlock(1)), PairMorph(walk0, walk1, t)),
+        "the skeleton block is the exact skeleton morph at time " + test::Num(time));
+      auto* markers = vtkPolyData::SafeDownCast(out->GetBlock(2));
+      double worst = 0.0;
+      for (vtkIdType i = 0; markers && i < markers->GetNumberOfPoints(); ++i)
+      {
+        double p[3], a[3], b[3];
+        markers->GetPoint(i, p);
+        k0->GetPoint(i, a);
+        k1->GetPoint(i, b);
+        for (int c = 0; c < 3; ++c)
+        {
+          worst = std::max(worst, std::abs(p[c] - ((1 - t) * a[c] + t * b[c])));
+        }
+      }
+      test::Check(markers != nullptr, "the point cloud block is there");
+      test::CheckAtMost(worst, 1e-6, "the point cloud is blended linearly at time " + test::Num(time));
+    }
+    test::Check(warnings->Count == 1, "one warning over three frames, got " + std::to_string(warnings->Count));
+    test::Check(warnings->Message.find("block") != std::string::npos &&
+        warnings->Message.find("markers") != std::string::npos &&
+        warnings->Message.find("linearly") != std::string::npos,
+      "the warning names the point cloud block: " + warnings->Message);
+    test::Check(errors->Count == 0, "no error: " + errors->Message);
+  }
+
+  // Refusals: a static input, keyframes that are not one mesh.
+  {
+    vtkNew<PolyKeyframes> still;
+    still->Frames[0.0] = k0;
+    still->ReportTimes = false;
+    vtkNew<vtkIsometricTemporalInterpolator> f;
+    vtkNew<ErrorCapture> errors;
+    f->AddObserver(vtkCommand::ErrorEvent, errors);
+    f->SetInputConnection(still->GetOutputPort());
+    f->Update();
+    test::Check(errors->Message.find("has no time steps") != std::string::npos,
+      "a static input is refused: " + errors->Message);
+  }
+  {
+    vtkNew<PolyKeyframes> wrong;
+    wrong->Frames[0.0] = k0;
+    wrong->Frames[1.0] = ReadPose("hand-0.ply");
+    vtkNew<vtkIsometricTemporalInterpolator> f;
+    vtkNew<ErrorCapture> errors;
+    f->AddObserver(vtkCommand::ErrorEvent, errors);
+    f->SetInputConnection(wrong->GetOutputPort());
+    f->UpdateTimeStep(0.5);
+    test::Check(errors->Message.find("keyframe 1 (time 1)") != std::string::npos &&
+        errors->Message.find("points") != std::string::npos,
+      "keyframes of different meshes are refused, naming the keyframe: " + errors->Message);
+    test::Check(vtkPolyData::SafeDownCast(f->GetOutputDataObject(0))->GetNumberOfPoints() == 0, "and the output is empty");
+  }
+  return test::Finish("TestTemporalInterpolator");
+}
