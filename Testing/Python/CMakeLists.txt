@@ -1,5 +1,6 @@
 # pvpython tests of the plugin, where this ParaView has pvpython.
-set(python_tests Python.TestPluginTime Python.TestPluginImage Python.mismatch-is-caught Demo.demo_render
+set(python_tests Python.TestPluginTime Python.TestPluginImage Python.mismatch-is-caught Python.TestTemporalSeries
+  Demo.demo_render
   Demo.demo_skeleton)
 if (NOT TARGET ParaView::pvpython)
   foreach (test IN LISTS python_tests)
@@ -29,6 +30,16 @@ isometricmorph_add_checked_test(NAME Python.mismatch-is-caught EXPECT_FAILURE
           -V "${PROJECT_SOURCE_DIR}/Testing/Baselines/TestMorphImage-horse-t0.5.png"
           -T "${python_image_dir}/mismatch" --threshold 0.05)
 set_tests_properties(Python.TestPluginImage Python.mismatch-is-caught PROPERTIES LABELS image)
+
+# The temporal interpolator on a PLY file series, 41 steps played, and its
+# rendering at time 1.5; it also writes the keyframes as a .pvd for the GUI test.
+isometricmorph_add_checked_test(NAME Python.TestTemporalSeries
+  EXPECT "41 steps played, keyframes exact, image matches its baseline"
+  COMMAND "${PVPYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestTemporalSeries.py"
+          "${ISOMETRICMORPH_PLUGIN_PATH}" -D "${ISOMETRICMORPH_DATA_DIR}"
+          -V "${PROJECT_SOURCE_DIR}/Testing/Baselines/TestTemporalSeries.png"
+          -T "${python_image_dir}" --threshold 0.05)
+set_tests_properties(Python.TestTemporalSeries PROPERTIES LABELS image FIXTURES_SETUP keyframe_series)
 
 # The demo's renderers (./run.sh demo), so the demo cannot silently break.
 set(demo_render_done "rendered 5 frames into")
