@@ -39,7 +39,8 @@ isometricmorph_add_checked_test(NAME Python.TestTemporalSeries
           "${ISOMETRICMORPH_PLUGIN_PATH}" -D "${ISOMETRICMORPH_DATA_DIR}"
           -V "${PROJECT_SOURCE_DIR}/Testing/Baselines/TestTemporalSeries.png"
           -T "${python_image_dir}" --threshold 0.05)
-set_tests_properties(Python.TestTemporalSeries PROPERTIES LABELS image FIXTURES_SETUP keyframe_series)
+# It renders while fetching 41 steps, the longest GL session of the tests: run it alone.
+set_tests_properties(Python.TestTemporalSeries PROPERTIES LABELS image FIXTURES_SETUP keyframe_series RUN_SERIAL ON)
 
 # The demo's renderers (./run.sh demo), so the demo cannot silently break.
 set(demo_render_done "rendered 5 frames into")
