@@ -478,6 +478,11 @@ void PolyDataMorph::Write(double t, vtkPolyData* source, vtkPolyData* target, co
   };
   addArray(output->GetCellData(), DeviationArrayName, frame.CellLengthDeviation);
   addArray(output->GetPointData(), SpreadArrayName, frame.PointSpread);
+  // What a morph's first view should show, unless the poses bring their own scalars.
+  if (!output->GetPointData()->GetScalars() && !output->GetCellData()->GetScalars())
+  {
+    output->GetCellData()->SetActiveScalars(DeviationArrayName);
+  }
 
   vtkNew<vtkFieldData> fd;
   fd->ShallowCopy(source->GetFieldData());

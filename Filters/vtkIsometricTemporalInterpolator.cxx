@@ -88,6 +88,10 @@ void WriteKeyframe(vtkPolyData* keyframe, vtkPolyData* output)
   };
   output->GetCellData()->AddArray(zeros(imorph::DeviationArrayName, keyframe->GetNumberOfCells()));
   output->GetPointData()->AddArray(zeros(imorph::SpreadArrayName, keyframe->GetNumberOfPoints()));
+  if (!output->GetPointData()->GetScalars() && !output->GetCellData()->GetScalars())
+  {
+    output->GetCellData()->SetActiveScalars(imorph::DeviationArrayName);
+  }
   vtkNew<vtkFieldData> fd;
   fd->ShallowCopy(keyframe->GetFieldData());
   output->SetFieldData(fd);
