@@ -73,6 +73,10 @@ demo() {
   xvfb pvpython Examples/demo_render.py "$(plugin)" Data "$out"
   echo "== skeleton morph, walk frame 0 to 240 (pvpython and the plugin)"
   xvfb pvpython Examples/demo_skeleton.py "$(plugin)" Data "$out"
+  echo "== keyframe series: the horse gallop keyframes played isometrically beside the linear blend (pvpython)"
+  xvfb pvpython Examples/demo_sequence.py "$(plugin)" Data "$out"
+  echo "== the same keyframes resampled 10x by the C++ example"
+  "$BUILD/bin/MorphSequence" "$out/keyframes.pvd" "$out/sequence" 10
   echo "== metrics (Documentation/metrics.md), shape space vs linear blend (and the other methods, the default Refined last)"
   for method in Linear LeastSquares DeformationGradient Paper Refined; do
     "$BUILD/bin/MorphBenchmark" --mesh horse Data/horse-gallop-0001.ply Data/horse-gallop-0020.ply \

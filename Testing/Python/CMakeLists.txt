@@ -1,7 +1,7 @@
 # pvpython tests of the plugin, where this ParaView has pvpython.
 set(python_tests Python.TestPluginTime Python.TestPluginImage Python.mismatch-is-caught Python.TestTemporalSeries
   Demo.demo_render
-  Demo.demo_skeleton)
+  Demo.demo_skeleton Demo.demo_sequence Example.MorphSequence)
 if (NOT TARGET ParaView::pvpython)
   foreach (test IN LISTS python_tests)
     isometricmorph_add_skipped_test(${test} "this ParaView has no pvpython (built without Python)")
@@ -45,8 +45,17 @@ set_tests_properties(Python.TestTemporalSeries PROPERTIES LABELS image FIXTURES_
 # The demo's renderers (./run.sh demo), so the demo cannot silently break.
 set(demo_render_done "rendered 5 frames into")
 set(demo_skeleton_done "wrote skeleton.pvd \\([0-9]+ frames\\) and skeleton_strip.png")
-foreach (demo IN ITEMS demo_render demo_skeleton)
+set(demo_sequence_done "wrote keyframes.pvd \\(5 keyframes\\) and sequence_strip.png")
+foreach (demo IN ITEMS demo_render demo_skeleton demo_sequence)
   isometricmorph_add_checked_test(NAME Demo.${demo} EXPECT "${${demo}_done}"
     COMMAND "${PVPYTHON_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/${demo}.py"
             "${ISOMETRICMORPH_PLUGIN_PATH}" "${ISOMETRICMORPH_DATA_DIR}" "${CMAKE_CURRENT_BINARY_DIR}")
 endforeach ()
+
+# The C++ example resampling the sequence demo's keyframes: 4 segments, 41
+# frames, one setup per segment.
+isometricmorph_add_checked_test(NAME Example.MorphSequence EXPECT "wrote 41 frames \\(4 segment setups\\)"
+  COMMAND "$<TARGET_FILE:MorphSequence>" "${CMAKE_CURRENT_BINARY_DIR}/keyframes.pvd"
+          "${CMAKE_CURRENT_BINARY_DIR}/MorphSequence/horse" 10)
+set_tests_properties(Demo.demo_sequence PROPERTIES FIXTURES_SETUP sequence_keyframes)
+set_tests_properties(Example.MorphSequence PROPERTIES FIXTURES_REQUIRED sequence_keyframes)
