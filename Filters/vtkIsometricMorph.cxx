@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkIsometricMorph.h"
 
+#include "CompositeMorph.h"
 #include "MorphSettings.h"
-#include "PolyDataMorph.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -17,6 +17,8 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
+#include <map>
+#include <set>
 #include <cmath>
 #include <sstream>
 #include <vector>
@@ -35,7 +37,10 @@ const char* PortName(int port)
 // What survives between updates: the morph, set up for the inputs it saw.
 struct vtkIsometricMorph::Internals
 {
-  imorph::PolyDataMorph Morph;
+  /// One morph per leaf (flat index; 0 for plain polydata), kept between updates.
+  std::map<unsigned int, imorph::PolyDataMorph> Morphs;
+  /// Warnings already given since the inputs or a setting last changed.
+  std::set<std::string> Warned;
 };
 
 //------------------------------------------------------------------------------
@@ -64,7 +69,10 @@ void vtkIsometricMorph::SetTargetData(vtkDataObject* target)
 //------------------------------------------------------------------------------
 int vtkIsometricMorph::FillInputPortInformation(int port, vtkInformation* info)
 {
+  // Polydata, or a tree of blocks morphed leaf by leaf (not split by the
+  // executive, so that each leaf keeps its own set-up here).
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObjectTree");
   if (port == 1)
   {
     // Required in practice; optional for the executive so that a missing
@@ -75,10 +83,48 @@ int vtkIsometricMorph::FillInputPortInformation(int port, vtkInformation* info)
 }
 
 //------------------------------------------------------------------------------
+int vtkIsometricMorph::FillOutputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkDataObject");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+vtkTypeBool vtkIsometricMorph::ProcessRequest(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // vtkPolyDataAlgorithm makes polydata; the output takes the source's type.
+  if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA_OBJECT()))
+  {
+    return this->RequestDataObject(request, inputVector, outputVector);
+  }
+  return this->Superclass::ProcessRequest(request, inputVector, outputVector);
+}
+
+//------------------------------------------------------------------------------
+int vtkIsometricMorph::RequestDataObject(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkDataObject* output = vtkDataObject::GetData(outInfo);
+  const char* type = input && imorph::IsPoseData(input) ? input->GetClassName() : "vtkPolyData";
+  if (!output || !output->IsA(type))
+  {
+    vtkSmartPointer<vtkDataObject> made = input && imorph::IsPoseData(input)
+      ? vtkSmartPointer<vtkDataObject>::Take(input->NewInstance())
+      : vtkSmartPointer<vtkDataObject>(vtkSmartPointer<vtkPolyData>::New());
+    outInfo->Set(vtkDataObject::DATA_OBJECT(), made);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
 int vtkIsometricMorph::RequestInformation(vtkInformation* vtkNotUsed(request),
   vtkInformationVector** vtkNotUsed(inputVector), vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  this->Internal->Warned.clear();
   const int n = this->NumberOfTimeSteps;
   std::vector<double> steps(n);
   for (int i = 0; i < n; ++i)
@@ -110,7 +156,7 @@ namespace
 {
 // What makes a request impossible before the poses are read: a missing or
 // empty pose, a time that is not finite; "" when there is nothing.
-std::string RequestProblem(vtkPolyData* source, vtkPolyData* target, double t)
+std::string RequestProblem(vtkDataObject* source, vtkDataObject* target, double t)
 {
   std::ostringstream msg;
   if (!source || !target)
@@ -121,11 +167,12 @@ std::string RequestProblem(vtkPolyData* source, vtkPolyData* target, double t)
   }
   for (int port = 0; port < 2; ++port)
   {
-    vtkPolyData* pose = port == 0 ? source : target;
-    if (pose->GetNumberOfPoints() == 0 || pose->GetNumberOfCells() == 0)
+    vtkDataObject* pose = port == 0 ? source : target;
+    const vtkIdType points = pose->GetNumberOfElements(vtkDataObject::POINT);
+    const vtkIdType cells = pose->GetNumberOfElements(vtkDataObject::CELL);
+    if (points == 0 || cells == 0)
     {
-      msg << PortName(port) << " is empty (" << pose->GetNumberOfPoints() << " points, "
-          << pose->GetNumberOfCells() << " cells)";
+      msg << PortName(port) << " is empty (" << points << " points, " << cells << " cells)";
       return msg.str();
     }
   }
@@ -141,10 +188,10 @@ std::string RequestProblem(vtkPolyData* source, vtkPolyData* target, double t)
 int vtkIsometricMorph::RequestData(vtkInformation* vtkNotUsed(request),
   vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPolyData* source = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* target = vtkPolyData::GetData(inputVector[1], 0);
+  vtkDataObject* source = vtkDataObject::GetData(inputVector[0], 0);
+  vtkDataObject* target = vtkDataObject::GetData(inputVector[1], 0);
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  vtkPolyData* output = vtkPolyData::GetData(outInfo);
+  vtkDataObject* output = vtkDataObject::GetData(outInfo);
   // Every error path below leaves the output empty, never half-made.
   output->Initialize();
   const double t = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())
@@ -157,24 +204,34 @@ int vtkIsometricMorph::RequestData(vtkInformation* vtkNotUsed(request),
     return 1;
   }
 
-  auto progress = [this](double value) {
+  Internals& in = *this->Internal;
+  imorph::MorphRequest ask;
+  // Without extrapolation the morph holds its end poses outside [0, 1].
+  ask.T = this->Extrapolate ? t : std::min(1.0, std::max(0.0, t));
+  ask.Options = imorph::MorphOptionsOf(this);
+  ask.Placement = imorph::FramePlacementOf(this);
+  ask.Names = { PortName(0), PortName(1) };
+  ask.MorphFor = [&](unsigned int leaf) -> imorph::PolyDataMorph& { return in.Morphs[leaf]; };
+  ask.Progress = [this](double value) {
     this->UpdateProgress(value);
     return !this->GetAbortExecute();
   };
   try
   {
-    imorph::PolyDataMorph& morph = this->Internal->Morph;
-    const bool setUp = morph.Prepare(source, target, imorph::MorphOptionsOf(this), { PortName(0), PortName(1) },
-      [&](double v) { return progress(0.5 * v); });
-    if (setUp && !morph.ArrayWarning().empty())
+    const imorph::MorphReport report = imorph::MorphDataObjects(source, target, ask, output);
+    std::ostringstream fresh;
+    for (const std::string& w : report.Warnings)
     {
-      vtkWarningMacro(<< "Arrays " << morph.ArrayWarning());
+      if (in.Warned.insert(w).second)
+      {
+        fresh << (fresh.tellp() > 0 ? "; " : "") << w;
+      }
     }
-    // Without extrapolation the morph holds its end poses outside [0, 1].
-    const double s = this->Extrapolate ? t : std::min(1.0, std::max(0.0, t));
-    morph.Write(s, source, target, imorph::FramePlacementOf(this), output,
-      [&](double v) { return progress(setUp ? 0.5 + 0.5 * v : v); });
-    output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), s);
+    if (fresh.tellp() > 0)
+    {
+      vtkWarningMacro(<< fresh.str());
+    }
+    output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), ask.T);
   }
   catch (const imorph::InputError& e)
   {

@@ -62,6 +62,12 @@
  *   (the literal counts of the paper's rule), "StoredCandidates" and
  *   "CandidatesMerged" (1 when CandidateBudget forced merging).
  *
+ * Composite input (multiblock, partitioned dataset collections, the same
+ * blocks in both poses): each leaf is morphed on its own, with its own
+ * set-up; a leaf that is neither a triangle surface nor a skeleton (a point
+ * cloud, a volume mesh) is interpolated linearly, with one warning naming
+ * the block. The output is of the source's type.
+ *
  * Time: the filter reports TIME_STEPS (NumberOfTimeSteps values evenly spaced
  * on [0, 1]) and TIME_RANGE [0, 1], so ParaView's animation plays the morph.
  * The requested time (UPDATE_TIME_STEP) is the morph parameter t; without a
@@ -308,6 +314,9 @@ protected:
   ~vtkIsometricMorph() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  vtkTypeBool ProcessRequest(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  virtual int RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;

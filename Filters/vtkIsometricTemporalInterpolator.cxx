@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkIsometricTemporalInterpolator.h"
 
+#include "CompositeMorph.h"
 #include "MorphSettings.h"
-#include "PolyDataMorph.h"
 
 #include "vtkCellData.h"
 #include "vtkDataObjectTree.h"
@@ -72,36 +72,6 @@ std::string KeyframeName(int k, double tau)
   std::ostringstream name;
   name << "keyframe " << k << " (time " << tau << ")";
   return name.str();
-}
-
-// A keyframe as the output at its own time: exactly its points and arrays,
-// with zero deviation so that the colouring stays on through the series.
-void WriteKeyframe(vtkPolyData* keyframe, vtkPolyData* output)
-{
-  output->ShallowCopy(keyframe);
-  auto zeros = [](const char* name, vtkIdType n) {
-    vtkNew<vtkDoubleArray> a;
-    a->SetName(name);
-    a->SetNumberOfValues(n);
-    a->Fill(0.0);
-    return a;
-  };
-  output->GetCellData()->AddArray(zeros(imorph::DeviationArrayName, keyframe->GetNumberOfCells()));
-  output->GetPointData()->AddArray(zeros(imorph::SpreadArrayName, keyframe->GetNumberOfPoints()));
-  if (!output->GetPointData()->GetScalars() && !output->GetCellData()->GetScalars())
-  {
-    output->GetCellData()->SetActiveScalars(imorph::DeviationArrayName);
-  }
-  vtkNew<vtkFieldData> fd;
-  fd->ShallowCopy(keyframe->GetFieldData());
-  output->SetFieldData(fd);
-}
-
-// Whether a leaf is what the morph takes: polydata with triangles or lines.
-bool IsMorphable(vtkDataObject* leaf)
-{
-  auto* pd = vtkPolyData::SafeDownCast(leaf);
-  return pd && (pd->GetNumberOfPolys() > 0 || pd->GetNumberOfLines() > 0 || pd->GetNumberOfStrips() > 0);
 }
 }
 
@@ -326,114 +296,29 @@ int vtkIsometricTemporalInterpolator::Execute(vtkInformation*,
   const imorph::MorphOptions options = imorph::MorphOptionsOf(this);
   const imorph::FramePlacement placement = imorph::FramePlacementOf(this);
   std::vector<std::string> warnings;
-
-  // One leaf: the keyframe itself, its segment's morph, or a linear blend
-  // for what cannot be morphed. Throws InputError naming the keyframes.
-  auto leafOutput = [&](vtkDataObject* a, vtkDataObject* b, unsigned int leaf, const std::string& block,
-                      double share, double offset) -> vtkSmartPointer<vtkDataObject> {
-    auto progress = [&](double v) {
-      this->UpdateProgress(offset + share * v);
-      return !this->GetAbortExecute();
-    };
-    vtkSmartPointer<vtkDataObject> out = vtkSmartPointer<vtkDataObject>::Take(a->NewInstance());
-    if (wanted == 1)
-    {
-      if (auto* pd = vtkPolyData::SafeDownCast(a))
-      {
-        WriteKeyframe(pd, vtkPolyData::SafeDownCast(out));
-      }
-      else
-      {
-        out->ShallowCopy(a);
-      }
-      return out;
-    }
-    if (!IsMorphable(a))
-    {
-      auto* pa = vtkPointSet::SafeDownCast(a);
-      auto* pb = vtkPointSet::SafeDownCast(b);
-      if (pa && pb && pa->GetNumberOfPoints() == pb->GetNumberOfPoints())
-      {
-        warnings.push_back(block + " (a " + a->GetClassName() + " without triangles or lines) is interpolated linearly");
-        imorph::BlendPointSets(pa, pb, plan.Local, vtkPointSet::SafeDownCast(out));
-      }
-      else
-      {
-        warnings.push_back(block + " (a " + a->GetClassName() + ") is not interpolated; it holds " + names.Source);
-        out->ShallowCopy(a);
-      }
-      return out;
-    }
-    auto* source = vtkPolyData::SafeDownCast(a);
-    auto* target = vtkPolyData::SafeDownCast(b);
-    if (!target)
-    {
-      throw imorph::InputError(block + " of " + names.Target + " is not polydata where " + names.Source + "'s is");
-    }
-    if (source->GetNumberOfPoints() == 0 && target->GetNumberOfPoints() == 0)
-    {
-      out->ShallowCopy(a); // an empty block stays empty
-      return out;
-    }
-    imorph::PolyDataMorph& morph = in.MorphFor(plan.Segment, leaf, this->NumberOfCachedSegments);
-    const std::string of = block.empty() ? "" : block + " of ";
-    const imorph::PoseNames leafNames{ of + names.Source, of + names.Target };
-    const bool setUp = morph.Prepare(source, target, options, leafNames, [&](double v) { return progress(0.5 * v); });
-    in.Setups += setUp ? 1 : 0;
-    if (!morph.ArrayWarning().empty())
-    {
-      warnings.push_back("arrays " + morph.ArrayWarning());
-    }
-    const double t = plan.Local;
-    morph.Write(t, source, target, placement, vtkPolyData::SafeDownCast(out),
-      [&](double v) { return progress(setUp ? 0.5 + 0.5 * v : v); });
-    return out;
-  };
-
   try
   {
-    vtkDataObject* a = inputs[0];
-    vtkDataObject* b = wanted == 2 ? inputs[1].Get() : a;
-    if (auto* treeA = vtkDataObjectTree::SafeDownCast(a))
+    if (wanted == 1)
     {
-      auto* treeB = vtkDataObjectTree::SafeDownCast(b);
-      if (!treeB)
-      {
-        throw imorph::InputError(names.Target + " is not a composite dataset where " + names.Source + " is");
-      }
-      auto* outTree = vtkDataObjectTree::SafeDownCast(output);
-      outTree->CopyStructure(treeA);
-      vtkSmartPointer<vtkDataObjectTreeIterator> it;
-      it.TakeReference(treeA->NewTreeIterator());
-      it->VisitOnlyLeavesOn();
-      it->SkipEmptyNodesOn();
-      int leaves = 0;
-      for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-      {
-        ++leaves;
-      }
-      int done = 0;
-      for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem(), ++done)
-      {
-        std::ostringstream block;
-        block << "block " << it->GetCurrentFlatIndex();
-        if (it->GetCurrentMetaData() && it->GetCurrentMetaData()->Has(vtkCompositeDataSet::NAME()))
-        {
-          block << " '" << it->GetCurrentMetaData()->Get(vtkCompositeDataSet::NAME()) << "'";
-        }
-        vtkDataObject* leafB = treeB->GetDataSet(it);
-        if (!leafB)
-        {
-          throw imorph::InputError(block.str() + " is missing in " + names.Target +
-            "; every keyframe must have the same blocks");
-        }
-        outTree->SetDataSet(it, leafOutput(it->GetCurrentDataObject(), leafB, it->GetCurrentFlatIndex(),
-                                  block.str(), 1.0 / leaves, static_cast<double>(done) / leaves));
-      }
+      imorph::WriteKeyframes(inputs[0], output);
     }
     else
     {
-      output->ShallowCopy(leafOutput(a, b, 0, "", 1.0, 0.0));
+      imorph::MorphRequest ask;
+      ask.T = plan.Local;
+      ask.Options = options;
+      ask.Placement = placement;
+      ask.Names = names;
+      ask.MorphFor = [&](unsigned int leaf) -> imorph::PolyDataMorph& {
+        return in.MorphFor(plan.Segment, leaf, this->NumberOfCachedSegments);
+      };
+      ask.Progress = [this](double v) {
+        this->UpdateProgress(v);
+        return !this->GetAbortExecute();
+      };
+      const imorph::MorphReport report = imorph::MorphDataObjects(inputs[0], inputs[1], ask, output);
+      in.Setups += report.Setups;
+      warnings = report.Warnings;
     }
   }
   catch (const imorph::InputError& e)

@@ -206,12 +206,14 @@
           <Group name="sources"/>
           <Group name="filters"/>
         </ProxyGroupDomain>
-        <DataTypeDomain name="input_type">
+        <DataTypeDomain name="input_type" composite_data_supported="1">
           <DataType value="vtkPolyData"/>
+          <DataType value="vtkDataObjectTree"/>
         </DataTypeDomain>
         <Documentation>
           The source pose (t = 0): a triangle mesh, or a skeleton made of
-          line cells forming a tree.
+          line cells forming a tree, or a multiblock of them (each block is
+          morphed on its own; other blocks are blended linearly).
         </Documentation>
       </InputProperty>
       <InputProperty name="Target" port_index="1" command="SetInputConnection">
@@ -219,8 +221,9 @@
           <Group name="sources"/>
           <Group name="filters"/>
         </ProxyGroupDomain>
-        <DataTypeDomain name="input_type">
+        <DataTypeDomain name="input_type" composite_data_supported="1">
           <DataType value="vtkPolyData"/>
+          <DataType value="vtkDataObjectTree"/>
         </DataTypeDomain>
         <Documentation>
           The target pose (t = 1): the same mesh as Input (same number of

@@ -5,11 +5,18 @@
 // as a pure rigid motion; with InterpolateRigidMotion off the morph ends on
 // the target aligned onto the source; linear point and cell fields are
 // interpolated exactly, and arrays that cannot be are copied from the
-// source with one warning naming them.
+// source with one warning naming them; a multiblock of a mesh, a skeleton
+// and a point cloud morphs the first two and blends the third, with one
+// warning.
 #include "MorphTestUtilities.h"
 #include "vtkIsometricMorph.h"
 
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkInformation.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkXMLPolyDataReader.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkIntArray.h"
@@ -218,5 +225,77 @@ int main()
   test::Check(SamePointsBitwise(a, aBefore) && SamePointsBitwise(b, bBefore) &&
       a->GetPointData()->GetNumberOfArrays() == aBefore->GetPointData()->GetNumberOfArrays(),
     "the inputs are untouched");
+  // Multiblock: a mesh, a skeleton and a point cloud in each pose.
+  {
+    auto skeleton = [](const char* file) {
+      vtkNew<vtkXMLPolyDataReader> reader;
+      reader->SetFileName((std::string(ISOMETRICMORPH_DATA_DIR) + "/" + file).c_str());
+      reader->Update();
+      vtkSmartPointer<vtkPolyData> pd = reader->GetOutput();
+      return pd;
+    };
+    auto cloud = [](vtkPolyData* pose) {
+      auto c = vtkSmartPointer<vtkPolyData>::New();
+      c->SetPoints(pose->GetPoints());
+      vtkNew<vtkCellArray> verts;
+      for (vtkIdType i = 0; i < pose->GetNumberOfPoints(); ++i)
+      {
+        verts->InsertNextCell(1, &i);
+      }
+      c->SetVerts(verts);
+      return c;
+    };
+    vtkSmartPointer<vtkPolyData> walk0 = skeleton("skeleton-walk-0000.vtp");
+    vtkSmartPointer<vtkPolyData> walk1 = skeleton("skeleton-walk-0240.vtp");
+    vtkNew<vtkMultiBlockDataSet> from, to;
+    from->SetBlock(0, source);
+    from->SetBlock(1, walk0);
+    from->SetBlock(2, cloud(source));
+    from->GetMetaData(2u)->Set(vtkCompositeDataSet::NAME(), "markers");
+    to->SetBlock(0, target);
+    to->SetBlock(1, walk1);
+    to->SetBlock(2, cloud(target));
+    vtkNew<vtkIsometricMorph> blocks;
+    vtkNew<ErrorCapture> warnings;
+    blocks->AddObserver(vtkCommand::WarningEvent, warnings);
+    blocks->SetInputData(0, from);
+    blocks->SetTargetData(to);
+    for (double t : { 0.25, 0.5, 0.75 })
+    {
+      blocks->UpdateTimeStep(t);
+      auto* out = vtkMultiBlockDataSet::SafeDownCast(blocks->GetOutputDataObject(0));
+      test::Check(out && out->GetNumberOfBlocks() == 3, "a multiblock in, a multiblock of 3 blocks out");
+      if (!out || out->GetNumberOfBlocks() != 3)
+      {
+        break;
+      }
+      vtkNew<vtkIsometricMorph> single;
+      single->SetInputData(0, source);
+      single->SetTargetData(target);
+      test::Check(SamePointsBitwise(vtkPolyData::SafeDownCast(out->GetBlock(0)), Frame(single, t)),
+        "the mesh block is the morph of the meshes at t = " + test::Num(t));
+      single->SetInputData(0, walk0);
+      single->SetTargetData(walk1);
+      test::Check(SamePointsBitwise(vtkPolyData::SafeDownCast(out->GetBlock(1)), Frame(single, t)),
+        "the skeleton block is the skeleton morph at t = " + test::Num(t));
+      auto* markers = vtkPolyData::SafeDownCast(out->GetBlock(2));
+      double worst = markers ? 0.0 : 1.0;
+      for (vtkIdType i = 0; markers && i < markers->GetNumberOfPoints(); ++i)
+      {
+        double p[3], a[3], b[3];
+        markers->GetPoint(i, p);
+        source->GetPoint(i, a);
+        target->GetPoint(i, b);
+        for (int c = 0; c < 3; ++c)
+        {
+          worst = std::max(worst, std::abs(p[c] - ((1 - t) * a[c] + t * b[c])));
+        }
+      }
+      test::CheckAtMost(worst, 1e-6, "the point cloud is blended linearly at t = " + test::Num(t));
+    }
+    test::Check(warnings->Count == 1 && warnings->Message.find("'markers'") != std::string::npos,
+      "one warning over three frames, naming the point cloud: " + std::to_string(warnings->Count) + " " +
+        warnings->Message);
+  }
   return test::Finish("TestPosesInPlace");
 }

@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Both filters take polydata or a tree of blocks (multiblock, partitioned
+// dataset collections). This walks the two poses' trees together: every
+// surface or skeleton leaf is morphed on its own, through the morph kept for
+// it; any other leaf (a point cloud, a volume mesh) is blended linearly and
+// named in a warning, so a mixed scene still plays.
+#ifndef imorph_CompositeMorph_h
+#define imorph_CompositeMorph_h
+
+#include "PolyDataMorph.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+class vtkDataObject;
+
+namespace imorph
+{
+/// One frame asked of a pair of poses.
+struct MorphRequest
+{
+  double T = 0.0;
+  MorphOptions Options;
+  FramePlacement Placement;
+  PoseNames Names;
+  /// The morph kept for the leaf of this flat index (0 for plain polydata).
+  std::function<PolyDataMorph&(unsigned int)> MorphFor;
+  ProgressCallback Progress;
+};
+
+/// What a frame cost and what the user should hear about.
+struct MorphReport
+{
+  int Setups = 0;
+  std::vector<std::string> Warnings;
+};
+
+/// `output` (of `source`'s type) is `source` morphed toward `target` at
+/// request.T. Plain polydata must be a surface or a skeleton; in a tree,
+/// other leaves are blended linearly. Throws InputError naming the pose
+/// (and the block), and Aborted when progress asks to stop.
+MorphReport MorphDataObjects(vtkDataObject* source, vtkDataObject* target, const MorphRequest& request,
+  vtkDataObject* output);
+
+/// `output` is the keyframe `pose` as the output at its own time: its points
+/// and arrays exactly, with zero deviations so that colouring stays on.
+void WriteKeyframes(vtkDataObject* pose, vtkDataObject* output);
+
+/// Whether a pose is what the filters take: polydata or a tree of blocks.
+bool IsPoseData(vtkDataObject* pose);
+}
+
+#endif
