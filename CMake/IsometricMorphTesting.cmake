@@ -13,6 +13,7 @@ find_program(SYSTEM_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 set(ISOMETRICMORPH_CORE_TESTS
   TestDeformationGradient
   TestEndpoints
+  TestKeyframeSpline
   TestPaperCandidatesFaithful
   TestPolygonExactness
   TestRealDataQuality

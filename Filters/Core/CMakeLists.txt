@@ -8,6 +8,7 @@ add_library(IsometricMorphCore OBJECT
   DualTree.cxx
   IsometricMorphCore.cxx
   IsometricRefinement.cxx
+  KeyframeSpline.cxx
   MeshTopology.cxx
   MorphMethod.cxx
   PaperMethod.cxx

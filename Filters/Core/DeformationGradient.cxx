@@ -190,7 +190,22 @@ void DeformationGradientMorph::Evaluate(const MeshTopology& topo, double t, Poin
 
 void DeformationGradientMorph::MoveCentroidsOntoLinearPath(double t, Points& x) const
 {
-  Points shift = -((1.0 - t) * this->Centroid0 + t * this->Centroid1);
+  this->MoveCentroidsTo((1.0 - t) * this->Centroid0 + t * this->Centroid1, x);
+}
+
+Points DeformationGradientMorph::CentroidsOf(const Points& x) const
+{
+  Points c = Points::Zero(3, this->PieceSize.size());
+  for (Eigen::Index v = 0; v < x.cols(); ++v)
+  {
+    c.col(this->Piece[v]) += x.col(v) / this->PieceSize[this->Piece[v]];
+  }
+  return c;
+}
+
+void DeformationGradientMorph::MoveCentroidsTo(const Points& centroids, Points& x) const
+{
+  Points shift = -centroids;
   for (Eigen::Index v = 0; v < x.cols(); ++v)
   {
     shift.col(this->Piece[v]) += x.col(v) / this->PieceSize[this->Piece[v]];

@@ -36,6 +36,10 @@ public:
   /// Translates each connected piece so that its centroid lies on its
   /// linear path at t.
   void MoveCentroidsOntoLinearPath(double t, Points& x) const;
+  /// The centroid of each connected piece of x.
+  Points CentroidsOf(const Points& x) const;
+  /// Translates each connected piece so that its centroid is `centroids`' column.
+  void MoveCentroidsTo(const Points& centroids, Points& x) const;
 
 private:
   Points Axis;                           // unit rotation axis per triangle

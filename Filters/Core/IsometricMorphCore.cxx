@@ -173,24 +173,41 @@ MorphFrame IsometricMorphCore::Evaluate(double t, const ProgressCallback& progre
   ReportProgress(progress, 0.1);
   this->Method->Evaluate(t, frame, [&](double v) { return !progress || progress(0.1 + 0.8 * v); });
   ReportProgress(progress, 0.9);
-  if (this->Cells.IsSkeleton())
-  {
-    this->MeasureSkeleton(t, frame);
-  }
-  else
-  {
-    this->MeasureSurface(t, frame);
-  }
+  this->Measure(InterpolatedLengths(this->Lengths0, this->Lengths1, t), t, frame);
   ReportProgress(progress, 1.0);
   return frame;
 }
 
-void IsometricMorphCore::MeasureSurface(double t, MorphFrame& frame) const
+Eigen::VectorXd IsometricMorphCore::LengthsOf(const Points& pose) const
+{
+  return SegmentLengths(this->Cells.IsSkeleton() ? this->Cells.Bones : this->Topo.Edges, pose);
+}
+
+void IsometricMorphCore::PullToward(const Eigen::VectorXd& lengths, Points& x) const
+{
+  if (this->Ready)
+  {
+    this->Method->PullToward(lengths, x);
+  }
+}
+
+void IsometricMorphCore::Measure(const Eigen::VectorXd& lengths, double t, MorphFrame& frame) const
+{
+  if (this->Cells.IsSkeleton())
+  {
+    this->MeasureSkeleton(lengths, frame);
+  }
+  else
+  {
+    this->MeasureSurface(lengths, t, frame);
+  }
+}
+
+void IsometricMorphCore::MeasureSurface(const Eigen::VectorXd& lengths, double t, MorphFrame& frame) const
 {
   // Per input triangle the largest relative deviation of its edge lengths
-  // from the interpolated ones (each edge measured from its triangle's side:
-  // the same value whichever triangle measures it).
-  const Eigen::VectorXd lengths = InterpolatedLengths(this->Lengths0, this->Lengths1, t);
+  // from the wanted ones (each edge measured from its triangle's side: the
+  // same value whichever triangle measures it).
   const Triangles& all = this->Cells.Faces;
   const int m = static_cast<int>(all.size());
   frame.CellLengthDeviation.resize(m);
@@ -216,7 +233,7 @@ void IsometricMorphCore::MeasureSurface(double t, MorphFrame& frame) const
   });
 }
 
-void IsometricMorphCore::MeasureSkeleton(double t, MorphFrame& frame) const
+void IsometricMorphCore::MeasureSkeleton(const Eigen::VectorXd& lengths, MorphFrame& frame) const
 {
   // Per cell the largest relative deviation of its bones' lengths; a cell
   // without bones (a vertex cell) has none.
@@ -227,7 +244,7 @@ void IsometricMorphCore::MeasureSkeleton(double t, MorphFrame& frame) const
     for (int b = cells[c].first; b < cells[c].first + cells[c].second; ++b)
     {
       const auto [i, j] = this->Cells.Bones[b];
-      const double wanted = InterpolatedLength(this->Lengths0[b], this->Lengths1[b], t);
+      const double wanted = lengths[b];
       const double l = (frame.Positions.col(j) - frame.Positions.col(i)).norm();
       frame.CellLengthDeviation[c] = std::max(frame.CellLengthDeviation[c], Deviation(l, wanted));
     }

@@ -51,12 +51,24 @@ public:
   /// kept positive; directions and rotations along their great circles).
   MorphFrame Evaluate(double t, const ProgressCallback& progress = {});
 
+  /// The lengths the morph holds to, of any pose of this mesh: per edge of
+  /// Topology() for a surface, per bone for a skeleton.
+  Eigen::VectorXd LengthsOf(const Points& pose) const;
+  /// x (a pose of this mesh, in any place) pulled toward `lengths` (as
+  /// LengthsOf) by the method's reconstruction; unchanged where it has none.
+  void PullToward(const Eigen::VectorXd& lengths, Points& x) const;
+  /// frame.CellLengthDeviation of frame.Positions against `lengths` (as
+  /// LengthsOf); triangles left out of the morph against their own lengths at t.
+  void Measure(const Eigen::VectorXd& lengths, double t, MorphFrame& frame) const;
+
   bool IsReady() const { return this->Ready; }
   bool IsSkeleton() const { return this->Cells.IsSkeleton(); }
   /// The triangles that are morphed: the input's, without those of zero area
   /// in either pose (their points move with their other triangles, or with
   /// the linear blend if they have none). Empty for a skeleton.
   const MeshTopology& Topology() const { return this->Topo; }
+  /// The bones of a skeleton (empty for a surface).
+  const std::vector<Bone>& Bones() const { return this->Cells.Bones; }
   const Points& Source() const { return this->X0; }
   const Points& AlignedTarget() const { return this->X1; }
   const RigidMotion& Alignment() const { return this->Motion; }
@@ -66,8 +78,8 @@ public:
   const MorphOptions& Options() const { return this->Opts; }
 
 private:
-  void MeasureSurface(double t, MorphFrame& frame) const;
-  void MeasureSkeleton(double t, MorphFrame& frame) const;
+  void MeasureSurface(const Eigen::VectorXd& lengths, double t, MorphFrame& frame) const;
+  void MeasureSkeleton(const Eigen::VectorXd& lengths, MorphFrame& frame) const;
 
   bool Ready = false;
   MorphOptions Opts;

@@ -12,9 +12,12 @@
 
 namespace imorph
 {
-void RefineTowardShapeSpace(const MeshTopology& topo, const DeformationGradientMorph& start,
-  const Eigen::VectorXd& lengths, const Points& normals, double t, const RefinementOptions& options,
-  Points& x)
+namespace
+{
+// The iterations; `place` puts the pieces where they belong after each solve.
+template <typename Place>
+void Refine(const MeshTopology& topo, const DeformationGradientMorph& start, const Eigen::VectorXd& lengths,
+  const Points& normals, const RefinementOptions& options, Points& x, Place&& place)
 {
   const int m = static_cast<int>(topo.Cells.size());
   const int threads = options.Threads;
@@ -66,7 +69,22 @@ void RefineTowardShapeSpace(const MeshTopology& topo, const DeformationGradientM
       }
     });
     start.Stitcher().StitchEdges(topo, edges, x);
-    start.MoveCentroidsOntoLinearPath(t, x);
+    place(x);
   }
+}
+}
+
+void RefineTowardShapeSpace(const MeshTopology& topo, const DeformationGradientMorph& start,
+  const Eigen::VectorXd& lengths, const Points& normals, double t, const RefinementOptions& options,
+  Points& x)
+{
+  Refine(topo, start, lengths, normals, options, x, [&](Points& y) { start.MoveCentroidsOntoLinearPath(t, y); });
+}
+
+void RefineKeepingCentroids(const MeshTopology& topo, const DeformationGradientMorph& start,
+  const Eigen::VectorXd& lengths, const RefinementOptions& options, Points& x)
+{
+  const Points centroids = start.CentroidsOf(x);
+  Refine(topo, start, lengths, Points(), options, x, [&](Points& y) { start.MoveCentroidsTo(centroids, y); });
 }
 }

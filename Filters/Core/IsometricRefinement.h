@@ -36,6 +36,12 @@ struct RefinementOptions
 void RefineTowardShapeSpace(const MeshTopology& topo, const DeformationGradientMorph& start,
   const Eigen::VectorXd& lengths, const Points& normals, double t, const RefinementOptions& options,
   Points& x);
+
+/// The same iterations from any x toward `lengths` (no normal pull), each
+/// piece keeping the centroid it has in x: for starts that are not this
+/// pair's own morph, such as a spline through keyframes in their places.
+void RefineKeepingCentroids(const MeshTopology& topo, const DeformationGradientMorph& start,
+  const Eigen::VectorXd& lengths, const RefinementOptions& options, Points& x);
 }
 
 #endif

@@ -59,6 +59,14 @@ public:
   /// entry (points on no cell stay there); frame.PointSpread is zero on
   /// entry. Progress is reported within [0, 1] of the method's own share.
   virtual void Evaluate(double t, MorphFrame& frame, const ProgressCallback& progress) = 0;
+  /// x, a pose of the mesh made elsewhere (a blend of neighbouring segments'
+  /// frames), pulled toward per-edge `lengths` as far as the method's
+  /// reconstruction can from there; the default leaves it as it is.
+  virtual void PullToward(const Eigen::VectorXd& lengths, Points& x) const
+  {
+    (void)lengths;
+    (void)x;
+  }
 };
 }
 

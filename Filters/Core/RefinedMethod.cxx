@@ -42,4 +42,9 @@ void RefinedMethod::Evaluate(double t, MorphFrame& frame, const ProgressCallback
   ReportProgress(progress, 0.4);
   RefineTowardShapeSpace(*this->Topology, this->Gradient, s.Lengths, s.Normals, t, this->Options, frame.Positions);
 }
+
+void RefinedMethod::PullToward(const Eigen::VectorXd& lengths, Points& x) const
+{
+  RefineKeepingCentroids(*this->Topology, this->Gradient, lengths, this->Options, x);
+}
 }

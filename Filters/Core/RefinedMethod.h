@@ -28,6 +28,8 @@ public:
   void Setup(const PosePair& poses, const ProgressCallback& progress) override;
   /// Statistics: ClampedPlacements (0 unless it starts from the exact shape space).
   void Evaluate(double t, MorphFrame& frame, const ProgressCallback& progress) override;
+  /// The refinement's iterations from x, each piece keeping its centroid.
+  void PullToward(const Eigen::VectorXd& lengths, Points& x) const override;
 
 private:
   RefinementOptions Options;

@@ -60,6 +60,9 @@ FLOORS = [
     ("the core", {
         "IsometricMorphCore": "validation, alignment, the method chosen once, measures",
     }),
+    ("series of keyframes", {
+        "KeyframeSpline": "smooth frames through keyframes from segment morphs",
+    }),
 ]
 METHODS = set(FLOORS[6][1])
 # Rooms that must not reach (through any chain of includes) the rooms named.
