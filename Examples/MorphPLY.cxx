@@ -57,7 +57,9 @@ int main(int argc, char* argv[])
   const std::string base = prefix.substr(prefix.find_last_of('/') + 1);
   vtkNew<vtkXMLPolyDataWriter> writer;
   writer->SetInputConnection(morph->GetOutputPort());
-  writer->SetDataModeToAppended();
+  // Inline binary, not appended: with Debian 12's current expat (2.5.0-1+deb12u5)
+  // ParaView 5.11 cannot read appended data back.
+  writer->SetDataModeToBinary();
   writer->SetCompressorTypeToZLib();
 
   std::ostringstream pvd;

@@ -66,6 +66,9 @@ int main(int argc, char* argv[])
   pvd << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";
   vtkNew<vtkXMLPolyDataWriter> writer;
   writer->SetInputConnection(interpolator->GetOutputPort());
+  // Inline binary, not appended: with Debian 12's current expat (2.5.0-1+deb12u5)
+  // ParaView 5.11 cannot read appended data back.
+  writer->SetDataModeToBinary();
   for (int i = 0; i < n; ++i)
   {
     interpolator->UpdateTimeStep(times[i]);

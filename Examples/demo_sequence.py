@@ -22,7 +22,9 @@ series = PLYReader(FileNames=frames)
 entries = []
 for k, f in enumerate(frames):
     name = "keyframe_%d.vtp" % k
-    SaveData(os.path.join(out, name), proxy=PLYReader(FileNames=[f]), CompressorType="ZLib")
+    # Inline binary data: with Debian 12's current expat (2.5.0-1+deb12u5)
+    # ParaView 5.11 cannot read appended data back.
+    SaveData(os.path.join(out, name), proxy=PLYReader(FileNames=[f]), CompressorType="ZLib", DataMode="Binary")
     entries.append('    <DataSet timestep="%d" part="0" file="%s"/>' % (k, name))
 with open(os.path.join(out, "keyframes.pvd"), "w") as pvd:
     pvd.write('<?xml version="1.0"?>\n<VTKFile type="Collection" version="0.1">\n  <Collection>\n')

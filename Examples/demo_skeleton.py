@@ -21,7 +21,9 @@ entries = []
 for i, t in enumerate(morph.TimestepValues):
     name = "skeleton_%03d.vtp" % i
     morph.UpdatePipeline(t)
-    SaveData(os.path.join(out, name), proxy=morph, CompressorType="ZLib")
+    # Inline binary data: with Debian 12's current expat (2.5.0-1+deb12u5)
+    # ParaView 5.11 cannot read appended data back.
+    SaveData(os.path.join(out, name), proxy=morph, CompressorType="ZLib", DataMode="Binary")
     entries.append('    <DataSet timestep="%g" part="0" file="%s"/>' % (t, name))
 with open(os.path.join(out, "skeleton.pvd"), "w") as pvd:
     pvd.write('<?xml version="1.0"?>\n<VTKFile type="Collection" version="0.1">\n  <Collection>\n')

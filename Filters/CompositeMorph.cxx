@@ -12,6 +12,7 @@
 #include "vtkPointSet.h"
 #include "vtkPolyData.h"
 
+#include <algorithm>
 #include <sstream>
 
 namespace imorph
@@ -46,26 +47,63 @@ void WriteKeyframe(vtkPolyData* pose, vtkPolyData* output)
   output->SetFieldData(fd);
 }
 
-// One polydata pair through its kept morph.
-void MorphPolyData(vtkPolyData* source, vtkPolyData* target, const MorphRequest& request, const PoseNames& names,
-  unsigned int leaf, double share, double offset, MorphReport& report, vtkPolyData* output)
+// One polydata pair through its kept morph; smooth, also its neighbours'.
+void MorphPolyData(vtkPolyData* source, vtkPolyData* target, vtkPolyData* before, vtkPolyData* after,
+  const MorphRequest& request, const std::string& block, unsigned int leaf, double share, double offset,
+  MorphReport& report, vtkPolyData* output)
 {
   auto progress = [&](double v) {
     return !request.Progress || request.Progress(offset + share * v);
   };
-  PolyDataMorph& morph = request.MorphFor(leaf);
-  const bool setUp =
-    morph.Prepare(source, target, request.Options, names, [&](double v) { return progress(0.5 * v); });
-  if (setUp)
-  {
-    ++report.Setups;
-    if (!morph.ArrayWarning().empty())
+  const std::string of = block.empty() ? "" : block + " of ";
+  auto prepare = [&](PolyDataMorph& morph, vtkPolyData* a, vtkPolyData* b, const std::string& na,
+                   const std::string& nb, double from, double to) {
+    const bool setUp = morph.Prepare(a, b, request.Options, { of + na, of + nb },
+      [&](double v) { return progress(from + (to - from) * v); });
+    if (setUp)
     {
-      report.Warnings.push_back("arrays " + morph.ArrayWarning());
+      ++report.Setups;
+      if (!morph.ArrayWarning().empty())
+      {
+        report.Warnings.push_back("arrays " + morph.ArrayWarning());
+      }
     }
+    return setUp;
+  };
+  PolyDataMorph& morph = request.MorphFor(leaf, 0);
+  if (!request.Smooth)
+  {
+    const bool setUp = prepare(morph, source, target, request.Names.Source, request.Names.Target, 0.0, 0.5);
+    morph.Write(request.T, source, target, request.Placement, output,
+      [&](double v) { return progress(setUp ? 0.5 + 0.5 * v : v); });
+    return;
   }
-  morph.Write(request.T, source, target, request.Placement, output,
-    [&](double v) { return progress(setUp ? 0.5 + 0.5 * v : v); });
+  prepare(morph, source, target, request.Names.Source, request.Names.Target, 0.0, 0.2);
+  PolyDataMorph* first = before ? &request.MorphFor(leaf, -1) : nullptr;
+  PolyDataMorph* last = after ? &request.MorphFor(leaf, +1) : nullptr;
+  if (first)
+  {
+    prepare(*first, before, source, request.BeforeName, request.Names.Source, 0.2, 0.4);
+  }
+  if (last)
+  {
+    prepare(*last, target, after, request.Names.Target, request.AfterName, 0.4, 0.6);
+  }
+  SmoothState& state = request.SmoothFor(leaf);
+  const long long serials[3] = { first ? first->SetupSerial() : 0, morph.SetupSerial(),
+    last ? last->SetupSerial() : 0 };
+  const SegmentDurations& d = request.Durations;
+  if (!std::equal(serials, serials + 3, state.Serials) || d.Before != state.Durations.Before ||
+    d.Here != state.Durations.Here || d.After != state.Durations.After)
+  {
+    state.Segment.Setup(
+      first ? &first->Core() : nullptr, morph.Core(), last ? &last->Core() : nullptr, request.Durations);
+    std::copy(serials, serials + 3, state.Serials);
+    state.Durations = d;
+  }
+  const MorphFrame frame =
+    state.Segment.Evaluate(request.T, [&](double v) { return progress(0.6 + 0.4 * v); });
+  morph.WriteFrame(frame, request.T, source, target, request.Placement.Precision, output);
 }
 
 // The leaves of a tree, each with its name in errors and warnings.
@@ -114,7 +152,8 @@ MorphReport MorphDataObjects(vtkDataObject* source, vtkDataObject* target, const
       throw InputError((a ? request.Names.Target : request.Names.Source) + " is a " +
         (a ? target : source)->GetClassName() + "; give polydata or blocks of polydata");
     }
-    MorphPolyData(a, b, request, request.Names, 0, 1.0, 0.0, report, vtkPolyData::SafeDownCast(output));
+    MorphPolyData(a, b, vtkPolyData::SafeDownCast(request.Before), vtkPolyData::SafeDownCast(request.After), request,
+      "", 0, 1.0, 0.0, report, vtkPolyData::SafeDownCast(output));
     return report;
   }
   auto* treeB = vtkDataObjectTree::SafeDownCast(target);
@@ -141,9 +180,18 @@ MorphReport MorphDataObjects(vtkDataObject* source, vtkDataObject* target, const
     }
     else if (IsMorphable(a) && vtkPolyData::SafeDownCast(b))
     {
-      const PoseNames names{ block + " of " + request.Names.Source, block + " of " + request.Names.Target };
-      MorphPolyData(vtkPolyData::SafeDownCast(a), vtkPolyData::SafeDownCast(b), request, names,
-        it->GetCurrentFlatIndex(), share, offset, report, vtkPolyData::SafeDownCast(out));
+      auto neighbour = [&](vtkDataObject* pose) -> vtkPolyData* {
+        auto* tree = vtkDataObjectTree::SafeDownCast(pose);
+        vtkPolyData* leaf = tree ? vtkPolyData::SafeDownCast(tree->GetDataSet(it)) : nullptr;
+        if (pose && (!leaf || leaf->GetNumberOfPoints() != pa->GetNumberOfPoints()))
+        {
+          throw InputError(block + " differs between the keyframes; every keyframe must have the same blocks");
+        }
+        return leaf;
+      };
+      MorphPolyData(vtkPolyData::SafeDownCast(a), vtkPolyData::SafeDownCast(b),
+        request.Smooth ? neighbour(request.Before) : nullptr, request.Smooth ? neighbour(request.After) : nullptr,
+        request, block, it->GetCurrentFlatIndex(), share, offset, report, vtkPolyData::SafeDownCast(out));
     }
     else if (pa && pb && pa->GetNumberOfPoints() == pb->GetNumberOfPoints())
     {

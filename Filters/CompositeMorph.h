@@ -7,6 +7,7 @@
 #ifndef imorph_CompositeMorph_h
 #define imorph_CompositeMorph_h
 
+#include "KeyframeSpline.h"
 #include "PolyDataMorph.h"
 
 #include <functional>
@@ -17,6 +18,14 @@ class vtkDataObject;
 
 namespace imorph
 {
+/// A smooth segment kept for one leaf, and the set-ups it was made from.
+struct SmoothState
+{
+  SmoothSegment Segment;
+  long long Serials[3] = { -1, -1, -1 };
+  SegmentDurations Durations;
+};
+
 /// One frame asked of a pair of poses.
 struct MorphRequest
 {
@@ -24,9 +33,19 @@ struct MorphRequest
   MorphOptions Options;
   FramePlacement Placement;
   PoseNames Names;
-  /// The morph kept for the leaf of this flat index (0 for plain polydata).
-  std::function<PolyDataMorph&(unsigned int)> MorphFor;
+  /// The morph kept for the leaf of this flat index (0 for plain polydata)
+  /// and the segment at this offset from the pair's (-1, 0, +1).
+  std::function<PolyDataMorph&(unsigned int leaf, int offset)> MorphFor;
   ProgressCallback Progress;
+  /// Smooth through keyframes: the keyframes before the source and after
+  /// the target (null at the ends of the series), and the smooth segment
+  /// kept for each leaf.
+  bool Smooth = false;
+  vtkDataObject* Before = nullptr;
+  vtkDataObject* After = nullptr;
+  std::string BeforeName, AfterName;
+  SegmentDurations Durations;
+  std::function<SmoothState&(unsigned int leaf)> SmoothFor;
 };
 
 /// What a frame cost and what the user should hear about.

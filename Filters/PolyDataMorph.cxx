@@ -13,6 +13,7 @@
 #include "vtkPoints.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -422,6 +423,8 @@ bool PolyDataMorph::Prepare(vtkPolyData* source, vtkPolyData* target, const Morp
   this->TargetStamps.clear();
   this->Morph.Setup(PosePoints(source), PosePoints(target), PoseCells(source, target, names), options, progress);
   ++this->Setups;
+  static std::atomic<long long> serials{ 0 };
+  this->Serial = ++serials;
   const std::string unpaired = UnpairedArrays(source, target, names);
   if (!unpaired.empty())
   {
@@ -442,11 +445,17 @@ void PolyDataMorph::Write(double t, vtkPolyData* source, vtkPolyData* target, co
   {
     this->Morph.Placement().Apply(t, frame.Positions);
   }
+  this->WriteFrame(frame, t, source, target, placement.Precision, output);
+}
+
+void PolyDataMorph::WriteFrame(const MorphFrame& frame, double t, vtkPolyData* source, vtkPolyData* target,
+  int precision, vtkPolyData* output) const
+{
   output->ShallowCopy(source);
   vtkNew<vtkPoints> points;
-  points->SetDataType(placement.Precision == vtkAlgorithm::DEFAULT_PRECISION ? source->GetPoints()->GetDataType()
-      : placement.Precision == vtkAlgorithm::SINGLE_PRECISION                ? VTK_FLOAT
-                                                                             : VTK_DOUBLE);
+  points->SetDataType(precision == vtkAlgorithm::DEFAULT_PRECISION ? source->GetPoints()->GetDataType()
+      : precision == vtkAlgorithm::SINGLE_PRECISION                ? VTK_FLOAT
+                                                                   : VTK_DOUBLE);
   const vtkIdType n = frame.Positions.cols();
   points->SetNumberOfPoints(n);
   // Eigen's 3 x n column-major matrix is VTK's interleaved xyz layout.

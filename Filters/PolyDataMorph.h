@@ -66,6 +66,10 @@ public:
   /// poses Prepare was last given (or poses it found the same).
   void Write(double t, vtkPolyData* source, vtkPolyData* target, const FramePlacement& placement,
     vtkPolyData* output, const ProgressCallback& progress) const;
+  /// A frame made elsewhere (a smooth frame through keyframes), already in
+  /// place, written as Write writes its own.
+  void WriteFrame(const MorphFrame& frame, double t, vtkPolyData* source, vtkPolyData* target, int precision,
+    vtkPolyData* output) const;
 
   /// The arrays Prepare found that cannot be interpolated and come from the
   /// source instead, as one sentence ("" when there are none).
@@ -73,9 +77,13 @@ public:
 
   bool IsReady() const { return this->Ready; }
   const IsometricMorphCore& Core() const { return this->Morph; }
+  IsometricMorphCore& Core() { return this->Morph; }
 
   /// The setups run so far (each one is the whole per-pair cost).
   int NumberOfSetups() const { return this->Setups; }
+  /// Unique among all setups of all morphs: says whether this is still the
+  /// set-up something computed from.
+  long long SetupSerial() const { return this->Serial; }
 
 private:
   /// An array the morph was set up from, and its modification time then.
@@ -91,6 +99,7 @@ private:
   mutable IsometricMorphCore Morph;
   bool Ready = false;
   int Setups = 0;
+  long long Serial = 0;
   MorphOptions Options;
   std::vector<Stamp> SourceStamps, TargetStamps;
   std::string Warning;

@@ -211,7 +211,7 @@ int vtkIsometricMorph::RequestData(vtkInformation* vtkNotUsed(request),
   ask.Options = imorph::MorphOptionsOf(this);
   ask.Placement = imorph::FramePlacementOf(this);
   ask.Names = { PortName(0), PortName(1) };
-  ask.MorphFor = [&](unsigned int leaf) -> imorph::PolyDataMorph& { return in.Morphs[leaf]; };
+  ask.MorphFor = [&](unsigned int leaf, int) -> imorph::PolyDataMorph& { return in.Morphs[leaf]; };
   ask.Progress = [this](double value) {
     this->UpdateProgress(value);
     return !this->GetAbortExecute();

@@ -67,6 +67,31 @@ TimePlan PlanFor(const std::vector<double>& taus, double time, bool extrapolate)
   return plan;
 }
 
+// The keyframes a plan reads, in time order: the keyframe itself, the
+// segment's two, or (smooth, inside the series) also the one before and the
+// one after where they exist.
+std::vector<int> KeyframesOf(const TimePlan& plan, int n, bool smooth)
+{
+  if (plan.Keyframe >= 0)
+  {
+    return { plan.Keyframe };
+  }
+  const int k = plan.Segment;
+  const bool inside = plan.Local > 0.0 && plan.Local < 1.0;
+  std::vector<int> keys;
+  if (smooth && inside && k > 0)
+  {
+    keys.push_back(k - 1);
+  }
+  keys.push_back(k);
+  keys.push_back(k + 1);
+  if (smooth && inside && k + 2 < n)
+  {
+    keys.push_back(k + 2);
+  }
+  return keys;
+}
+
 std::string KeyframeName(int k, double tau)
 {
   std::ostringstream name;
@@ -85,6 +110,7 @@ struct vtkIsometricTemporalInterpolator::Internals
     int Segment;
     unsigned int Leaf;
     imorph::PolyDataMorph Morph;
+    imorph::SmoothState Smooth;
   };
   std::list<Entry> Cache;
   std::vector<int> RecentSegments;
@@ -92,7 +118,7 @@ struct vtkIsometricTemporalInterpolator::Internals
   // Warnings already given since the input or a setting last changed.
   std::set<std::string> Warned;
 
-  imorph::PolyDataMorph& MorphFor(int segment, unsigned int leaf, int keep)
+  Entry& MorphFor(int segment, unsigned int leaf, int keep)
   {
     this->RecentSegments.erase(
       std::remove(this->RecentSegments.begin(), this->RecentSegments.end(), segment), this->RecentSegments.end());
@@ -109,13 +135,13 @@ struct vtkIsometricTemporalInterpolator::Internals
     {
       if (e.Segment == segment && e.Leaf == leaf)
       {
-        return e.Morph;
+        return e;
       }
     }
     this->Cache.emplace_back();
     this->Cache.back().Segment = segment;
     this->Cache.back().Leaf = leaf;
-    return this->Cache.back().Morph;
+    return this->Cache.back();
   }
 };
 
@@ -250,14 +276,12 @@ int vtkIsometricTemporalInterpolator::RequestUpdateExtent(
     ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())
     : taus.front();
   const TimePlan plan = PlanFor(taus, std::isfinite(time) ? time : taus.front(), this->Extrapolate);
-  if (plan.Keyframe >= 0)
+  std::vector<double> times;
+  for (int k : KeyframesOf(plan, static_cast<int>(taus.size()), this->Interpolation == SMOOTH))
   {
-    inInfo->Set(vtkMultiTimeStepAlgorithm::UPDATE_TIME_STEPS(), &taus[plan.Keyframe], 1);
+    times.push_back(taus[k]);
   }
-  else
-  {
-    inInfo->Set(vtkMultiTimeStepAlgorithm::UPDATE_TIME_STEPS(), &taus[plan.Segment], 2);
-  }
+  inInfo->Set(vtkMultiTimeStepAlgorithm::UPDATE_TIME_STEPS(), times.data(), static_cast<int>(times.size()));
   return 1;
 }
 
@@ -284,12 +308,15 @@ int vtkIsometricTemporalInterpolator::Execute(vtkInformation*,
     return 1;
   }
   const TimePlan plan = PlanFor(in.Taus, time, this->Extrapolate);
+  const std::vector<int> keys = KeyframesOf(plan, static_cast<int>(in.Taus.size()), this->Interpolation == SMOOTH);
   const size_t wanted = plan.Keyframe >= 0 ? 1 : 2;
-  if (inputs.size() != wanted || !inputs[0] || (wanted == 2 && !inputs[1]))
+  if (inputs.size() != keys.size() || std::find(inputs.begin(), inputs.end(), nullptr) != inputs.end())
   {
-    vtkErrorMacro(<< "the input delivered " << inputs.size() << " keyframes where " << wanted << " were asked");
+    vtkErrorMacro(<< "the input delivered " << inputs.size() << " keyframes where " << keys.size() << " were asked");
     return 1;
   }
+  // The segment's own two keyframes among those read.
+  const size_t at = plan.Keyframe >= 0 ? 0 : static_cast<size_t>(std::find(keys.begin(), keys.end(), plan.Segment) - keys.begin());
   const int first = plan.Keyframe >= 0 ? plan.Keyframe : plan.Segment;
   const imorph::PoseNames names{ KeyframeName(first, in.Taus[first]),
     wanted == 2 ? KeyframeName(first + 1, in.Taus[first + 1]) : std::string() };
@@ -309,14 +336,33 @@ int vtkIsometricTemporalInterpolator::Execute(vtkInformation*,
       ask.Options = options;
       ask.Placement = placement;
       ask.Names = names;
-      ask.MorphFor = [&](unsigned int leaf) -> imorph::PolyDataMorph& {
-        return in.MorphFor(plan.Segment, leaf, this->NumberOfCachedSegments);
+      // A smooth frame reads three segments: keep at least those.
+      const int keep = this->Interpolation == SMOOTH ? std::max(3, this->NumberOfCachedSegments)
+                                                      : this->NumberOfCachedSegments;
+      ask.MorphFor = [&](unsigned int leaf, int offset) -> imorph::PolyDataMorph& {
+        return in.MorphFor(plan.Segment + offset, leaf, keep).Morph;
       };
+      ask.Smooth = keys.size() > 2;
+      if (ask.Smooth)
+      {
+        ask.Before = at > 0 ? inputs[at - 1].Get() : nullptr;
+        ask.After = at + 2 < inputs.size() ? inputs[at + 2].Get() : nullptr;
+        ask.BeforeName = at > 0 ? KeyframeName(plan.Segment - 1, in.Taus[plan.Segment - 1]) : "";
+        ask.AfterName = ask.After ? KeyframeName(plan.Segment + 2, in.Taus[plan.Segment + 2]) : "";
+        const std::vector<double>& tau = in.Taus;
+        const int k = plan.Segment;
+        ask.Durations.Here = tau[k + 1] - tau[k];
+        ask.Durations.Before = k > 0 ? tau[k] - tau[k - 1] : ask.Durations.Here;
+        ask.Durations.After = k + 2 < static_cast<int>(tau.size()) ? tau[k + 2] - tau[k + 1] : ask.Durations.Here;
+        ask.SmoothFor = [&](unsigned int leaf) -> imorph::SmoothState& {
+          return in.MorphFor(plan.Segment, leaf, keep).Smooth;
+        };
+      }
       ask.Progress = [this](double v) {
         this->UpdateProgress(v);
         return !this->GetAbortExecute();
       };
-      const imorph::MorphReport report = imorph::MorphDataObjects(inputs[0], inputs[1], ask, output);
+      const imorph::MorphReport report = imorph::MorphDataObjects(inputs[at], inputs[at + 1], ask, output);
       in.Setups += report.Setups;
       warnings = report.Warnings;
     }
@@ -382,5 +428,6 @@ void vtkIsometricTemporalInterpolator::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DiscreteTimeStepInterval: " << this->DiscreteTimeStepInterval << "\n";
   os << indent << "ResampleFactor: " << this->ResampleFactor << "\n";
   os << indent << "NumberOfCachedSegments: " << this->NumberOfCachedSegments << "\n";
+  os << indent << "Interpolation: " << (this->Interpolation == SMOOTH ? "Smooth" : "Piecewise") << "\n";
   imorph::PrintMorphSettings(this, os, indent);
 }

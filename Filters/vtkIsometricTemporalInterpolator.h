@@ -22,6 +22,19 @@
  * Outside [tau_0, tau_K] the output holds the first or last keyframe, or
  * continues the first or last segment when Extrapolate is on.
  *
+ * Interpolation: PIECEWISE morphs each segment on its own, so the velocity
+ * jumps at every keyframe. SMOOTH gives each interior keyframe one velocity,
+ * the mean of its two segments' (Catmull-Rom's tangent), through Hermite
+ * terms added to the segment's morph, and pulls the result toward the
+ * Catmull-Rom spline of the keyframes' edge lengths with the refinement
+ * (Refined; the other surface methods keep the corrected frame). Skeletons
+ * follow Catmull-Rom in their shape space (Barry and Goldman's pyramid of
+ * the segments' morphs: root and lengths linearly, directions by SLERP), so
+ * every bone has exactly its spline length. The frames are in the
+ * keyframes' places (the rigid motions interpolated) and the deviations are
+ * measured against the spline's lengths. Extrapolation continues the end
+ * segment as PIECEWISE does.
+ *
  * Arrays: every float or double point and cell array with the same name,
  * type and number of components in both keyframes is interpolated
  * linearly; integer and mismatched arrays come from the earlier keyframe,
@@ -82,9 +95,27 @@ public:
   vtkGetMacro(ResampleFactor, int);
   ///@}
 
+  /// How the in-betweens join at the keyframes.
+  enum InterpolationType
+  {
+    PIECEWISE = 0, ///< each segment its own morph: exactly vtkIsometricMorph on the pair
+    SMOOTH = 1     ///< a C1 curve through the keyframes (see the class description)
+  };
+
   ///@{
   /**
-   * How many of the most recently used segments keep their setup. Default 2.
+   * PIECEWISE (default) or SMOOTH.
+   */
+  vtkSetClampMacro(Interpolation, int, PIECEWISE, SMOOTH);
+  vtkGetMacro(Interpolation, int);
+  void SetInterpolationToPiecewise() { this->SetInterpolation(PIECEWISE); }
+  void SetInterpolationToSmooth() { this->SetInterpolation(SMOOTH); }
+  ///@}
+
+  ///@{
+  /**
+   * How many of the most recently used segments keep their setup (at least
+   * 3 with SMOOTH, whose frames read three segments). Default 2.
    */
   vtkSetClampMacro(NumberOfCachedSegments, int, 2, 1000);
   vtkGetMacro(NumberOfCachedSegments, int);
@@ -143,6 +174,7 @@ protected:
   double DiscreteTimeStepInterval = 0.0;
   int ResampleFactor = 10;
   int NumberOfCachedSegments = 2;
+  int Interpolation = PIECEWISE;
   bool Alignment = true;
   bool InterpolateRigidMotion = true;
   bool Extrapolate = false;

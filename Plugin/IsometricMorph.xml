@@ -342,6 +342,22 @@
           continuous time: any time can be requested.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="Interpolation" command="SetInterpolation"
+                         number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Piecewise"/>
+          <Entry value="1" text="Smooth"/>
+        </EnumerationDomain>
+        <Documentation>
+          Piecewise: each segment between two keyframes is its own morph
+          (exactly Isometric Morph on the pair), so motion changes speed
+          abruptly at every keyframe. Smooth: a curve through the keyframes
+          whose velocity is continuous: each keyframe gets the weighted mean
+          of its two segments' velocities, and the lengths follow
+          Catmull-Rom's spline of the keyframes' lengths (skeletons exactly;
+          surfaces pulled toward them by the refinement).
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="NumberOfCachedSegments" command="SetNumberOfCachedSegments"
                          number_of_elements="1" default_values="2">
         <IntRangeDomain name="range" min="2" max="1000"/>
@@ -366,6 +382,7 @@
       </DoubleVectorProperty>
 
       <PropertyGroup label="Time">
+        <Property name="Interpolation"/>
         <Property name="ResampleFactor"/>
         <Property name="DiscreteTimeStepInterval"/>
         <Property name="Extrapolate"/>

@@ -35,22 +35,13 @@ Points SkeletonBlend(const Points& a, const Points& b, double s, const std::vect
 }
 }
 
-SplineWeights CatmullRomWeights(double u, bool before, bool after)
-{
-  // The pyramid: B1 = lerp(A1, A2, (1 + u) / 2), B2 = lerp(A2, A3, u / 2),
-  // C = lerp(B1, B2, u), with A2 standing in for a missing A1 or A3.
-  SplineWeights w;
-  w.Before = before ? 0.5 * (1.0 - u) * (1.0 - u) : 0.0;
-  w.After = after ? 0.5 * u * u : 0.0;
-  w.Here = 1.0 - w.Before - w.After;
-  return w;
-}
-
-void SmoothSegment::Setup(IsometricMorphCore* before, IsometricMorphCore& here, IsometricMorphCore* after)
+void SmoothSegment::Setup(IsometricMorphCore* before, IsometricMorphCore& here, IsometricMorphCore* after,
+  const SegmentDurations& durations)
 {
   this->Before = before;
   this->Here = &here;
   this->After = after;
+  this->Durations = durations;
   this->L1 = here.LengthsOf(here.Source());
   this->L2 = here.LengthsOf(here.AlignedTarget());
   this->L0 = before ? here.LengthsOf(before->Source()) : this->L1;
@@ -59,32 +50,32 @@ void SmoothSegment::Setup(IsometricMorphCore* before, IsometricMorphCore& here, 
   this->Turn1.resize(3, 0);
   if (!here.IsSkeleton())
   {
-    // Each keyframe's velocity is the mean of its two segments'; this
-    // segment's frames get half the difference, at each end.
+    // The keyframe's velocity (in time) is the weighted mean of its two
+    // segments'; this segment's frames get what theirs lacks of it, in the
+    // segment's local time.
+    const SegmentDurations& d = durations;
     if (before)
     {
-      this->Turn0 = 0.5 * (EndVelocity(*before, 1.0) - EndVelocity(here, 0.0));
+      const Points left = EndVelocity(*before, 1.0) / d.Before, right = EndVelocity(here, 0.0) / d.Here;
+      const Points wanted = (d.Here * left + d.Before * right) / (d.Before + d.Here);
+      this->Turn0 = d.Here * (wanted - right);
     }
     if (after)
     {
-      this->Turn1 = 0.5 * (EndVelocity(*after, 0.0) - EndVelocity(here, 1.0));
+      const Points left = EndVelocity(here, 1.0) / d.Here, right = EndVelocity(*after, 0.0) / d.After;
+      const Points wanted = (d.After * left + d.Here * right) / (d.Here + d.After);
+      this->Turn1 = d.Here * (wanted - left);
     }
   }
 }
 
 Eigen::VectorXd SmoothSegment::SplineLengths(double u) const
 {
-  const SplineWeights w = CatmullRomWeights(u, this->Before != nullptr, this->After != nullptr);
-  Eigen::VectorXd lengths = w.Here * InterpolatedLengths(this->L1, this->L2, u);
-  if (this->Before)
-  {
-    lengths += w.Before * InterpolatedLengths(this->L0, this->L1, 1.0 + u);
-  }
-  if (this->After)
-  {
-    lengths += w.After * InterpolatedLengths(this->L2, this->L3, u - 1.0);
-  }
-  return lengths;
+  const Eigen::VectorXd* ends[3][2] = { { &this->L0, &this->L1 }, { &this->L1, &this->L2 }, { &this->L2, &this->L3 } };
+  return Pyramid<Eigen::VectorXd>(
+    u, this->Before != nullptr, this->After != nullptr, this->Durations,
+    [&](int s, double t) { return InterpolatedLengths(*ends[s + 1][0], *ends[s + 1][1], t); },
+    [](const Eigen::VectorXd& a, const Eigen::VectorXd& b, double w) { return Eigen::VectorXd((1.0 - w) * a + w * b); });
 }
 
 MorphFrame SmoothSegment::Evaluate(double u, const ProgressCallback& progress)
@@ -102,11 +93,12 @@ MorphFrame SmoothSegment::Evaluate(double u, const ProgressCallback& progress)
   {
     const std::vector<Bone>& bones = here.Bones();
     const long long root = here.Options().RootPoint;
-    const Points b1 =
-      this->Before ? SkeletonBlend(PlacedFrame(*this->Before, 1.0 + u).Positions, x, 0.5 * (1.0 + u), bones, root) : x;
-    const Points b2 =
-      this->After ? SkeletonBlend(x, PlacedFrame(*this->After, u - 1.0).Positions, 0.5 * u, bones, root) : x;
-    x = SkeletonBlend(b1, b2, u, bones, root);
+    IsometricMorphCore* segments[3] = { this->Before, &here, this->After };
+    const Points mid = x;
+    x = Pyramid<Points>(
+      u, this->Before != nullptr, this->After != nullptr, this->Durations,
+      [&](int s, double t) { return s == 0 ? mid : PlacedFrame(*segments[s + 1], t).Positions; },
+      [&](const Points& a, const Points& b, double w) { return SkeletonBlend(a, b, w, bones, root); });
   }
   else
   {

@@ -75,14 +75,22 @@ double RmsDeviation(const MorphFrame& f)
 
 int main()
 {
-  // The pyramid's weights.
-  for (double u : { 0.0, 0.3, 1.0 })
+  // The pyramid on numbers is Catmull-Rom's spline: through the keyframes,
+  // with the chords' weighted mean as its slope there (uneven knots).
   {
-    const SplineWeights w = CatmullRomWeights(u, true, true);
-    test::CheckAtMost(std::abs(w.Before + w.Here + w.After - 1.0), 1e-15, "weights sum to 1 at u = " + test::Num(u));
+    const double p[4] = { 0.0, 1.0, 3.0, 2.0 }, tau[4] = { 0.0, 1.0, 3.0, 3.5 };
+    const SegmentDurations d{ tau[1] - tau[0], tau[2] - tau[1], tau[3] - tau[2] };
+    auto at = [&](double u) {
+      return Pyramid<double>(
+        u, true, true, d, [&](int s, double t) { return p[s + 1] + t * (p[s + 2] - p[s + 1]); },
+        [](double a, double b, double w) { return a + w * (b - a); });
+    };
+    test::CheckAtMost(std::abs(at(0.0) - p[1]) + std::abs(at(1.0) - p[2]), 1e-15, "the pyramid passes through its keyframes");
+    const double h = 1e-6;
+    const double slope = (at(h) - at(0.0)) / (h * d.Here);
+    const double chords = (d.Here * (p[1] - p[0]) / d.Before + d.Before * (p[2] - p[1]) / d.Here) / (d.Before + d.Here);
+    test::CheckAtMost(std::abs(slope - chords), 1e-5, "its slope at a keyframe is the chords' weighted mean");
   }
-  test::Check(CatmullRomWeights(0.0, true, true).Before == 0.5 && CatmullRomWeights(1.0, true, true).After == 0.5,
-    "at a keyframe the segment on either side weighs a half");
 
   // The horse gallop.
   std::vector<Points> keys;

@@ -262,6 +262,55 @@ int main()
     "extrapolated to -0.5: segment 0 continued to -0.25");
   interp->ExtrapolateOff();
 
+  // Smooth: keyframes still exact, the velocity continuous at the interior
+  // keyframe (uneven segments: 2 and 1 time units), one setup per segment.
+  {
+    vtkNew<vtkIsometricTemporalInterpolator> smooth;
+    smooth->SetInputConnection(series->GetOutputPort());
+    smooth->SetInterpolationToSmooth();
+    smooth->SetResampleFactor(10);
+    for (double time : TimeSteps(smooth))
+    {
+      smooth->UpdateTimeStep(time);
+    }
+    test::Check(smooth->GetNumberOfSegmentSetups() == 2,
+      "smooth, played forward: one setup per segment, got " + std::to_string(smooth->GetNumberOfSegmentSetups()));
+    for (size_t k = 0; k < keys.size(); ++k)
+    {
+      test::Check(SamePointsBitwise(At(smooth, taus[k]), keys[k]), "smooth: keyframe " + std::to_string(k) + " exactly");
+    }
+    auto jump = [&](vtkAlgorithm* f) {
+      const double h = 1e-3;
+      vtkSmartPointer<vtkPolyData> a = At(f, 2.0 - h), b = At(f, 2.0 - 2 * h), c = At(f, 2.0 + h),
+                                   d = At(f, 2.0 + 2 * h);
+      // One-sided second-order differences, so the keyframe's own exact
+      // output does not enter.
+      double sum = 0.0, speed = 0.0;
+      for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
+      {
+        double pa[3], pb[3], pc[3], pd[3], key[3];
+        a->GetPoint(i, pa);
+        b->GetPoint(i, pb);
+        c->GetPoint(i, pc);
+        d->GetPoint(i, pd);
+        k1->GetPoint(i, key);
+        for (int x = 0; x < 3; ++x)
+        {
+          const double left = (3 * key[x] - 4 * pa[x] + pb[x]) / (2 * h);
+          const double right = (-3 * key[x] + 4 * pc[x] - pd[x]) / (2 * h);
+          sum += (right - left) * (right - left);
+          speed += 0.25 * (right + left) * (right + left);
+        }
+      }
+      return std::sqrt(sum / speed);
+    };
+    const double smoothJump = jump(smooth);
+    const double piecewiseJump = jump(interp);
+    std::cout << "velocity jump at time 2: " << smoothJump << " smooth, " << piecewiseJump << " piecewise\n";
+    test::CheckAtMost(smoothJump, 0.25 * piecewiseJump, "smooth: the velocity jump at time 2 against a quarter of piecewise's");
+    test::Check(smooth->GetNumberOfSegmentSetups() == 2, "smooth: scrubbing around a keyframe costs no setup");
+  }
+
   // Multiblock: a mesh, a skeleton and a point cloud.
   vtkSmartPointer<vtkPolyData> walk0 = ReadSkeleton("skeleton-walk-0000.vtp");
   vtkSmartPointer<vtkPolyData> walk1 = ReadSkeleton("skeleton-walk-0240.vtp");

@@ -81,7 +81,9 @@ os.makedirs(out_dir, exist_ok=True)
 entries = []
 for k, r in enumerate(keyframes):
     name = "horse-gallop-%d.vtp" % k
-    SaveData(os.path.join(out_dir, name), proxy=r)
+    # Inline binary data: with Debian 12's current expat (2.5.0-1+deb12u5)
+    # ParaView 5.11 cannot read appended data back.
+    SaveData(os.path.join(out_dir, name), proxy=r, DataMode="Binary")
     entries.append('    <DataSet timestep="%d" file="%s"/>' % (k, name))
 with open(os.path.join(out_dir, "horse-gallop.pvd"), "w") as pvd:
     pvd.write('<?xml version="1.0"?>\n<VTKFile type="Collection" version="0.1">\n  <Collection>\n')
