@@ -210,12 +210,20 @@ int vtkIsometricTemporalInterpolator::RequestInformation(
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   std::vector<double>& taus = this->Internal->Taus;
+  const std::vector<double> before = taus;
   taus.clear();
   this->Internal->Warned.clear();
   if (inInfo->Has(vtkStreamingDemandDrivenPipeline::TIME_STEPS()))
   {
     const double* steps = inInfo->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
     taus.assign(steps, steps + inInfo->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()));
+  }
+  // Other keyframes: the segments are others too. (Changed poses at the
+  // same times are found by each segment's own check of its poses.)
+  if (taus != before)
+  {
+    this->Internal->Cache.clear();
+    this->Internal->RecentSegments.clear();
   }
   if (taus.empty())
   {

@@ -262,6 +262,8 @@ void RandomSettings(std::mt19937& rng, vtkIsometricMorph* morph)
   morph->SetMethod(fuzz::Uniform(rng, 0, 3));
   morph->SetReconstruction(fuzz::Uniform(rng, 0, 1));
   morph->SetAlignment(fuzz::Uniform(rng, 0, 3) != 0);
+  morph->SetInterpolateRigidMotion(fuzz::Uniform(rng, 0, 3) != 0);
+  morph->SetExtrapolate(fuzz::Uniform(rng, 0, 3) == 0);
   morph->SetArcWeights(fuzz::Uniform(rng, 0, 1));
   morph->SetStitchingWeights(fuzz::Uniform(rng, 0, 2));
   morph->SetRefinementIterations(fuzz::Uniform(rng, 0, 3));
@@ -410,7 +412,9 @@ std::string Run(vtkIsometricMorph* morph, const FilterCase& c)
       return wrong + "non-finite deviation at cell " + std::to_string(i);
     }
   }
-  const double expected = std::min(1.0, std::max(0.0, c.Time));
+  // MorphTime itself is clamped by its setter; a requested time only without Extrapolate.
+  const double expected =
+    morph->GetExtrapolate() && c.ThroughPipelineTime ? c.Time : std::min(1.0, std::max(0.0, c.Time));
   if (time->GetTuple1(0) != expected)
   {
     wrong += "MorphTime " + std::to_string(time->GetTuple1(0)) + ", expected " + std::to_string(expected);

@@ -70,7 +70,8 @@ int main(int argc, char* argv[])
   {
     const fuzz::MeshCase c = fuzz::RandomMesh(rng);
     const MorphOptions options = RandomOptions(rng);
-    const double times[] = { 0.0, 1.0, fuzz::RandomTime(rng) };
+    // An extrapolated time too: the output must stay finite and complete.
+    const double times[] = { 0.0, 1.0, fuzz::RandomTime(rng), 3.0 * fuzz::Unit(rng) - 1.0 };
     try
     {
       IsometricMorphCore core;
@@ -101,6 +102,17 @@ int main(int argc, char* argv[])
         {
           meshes.Fail(k, c.Hazard + MethodName(options), "S(1) is " +
               std::to_string(MaxDistance(f.Positions, core.AlignedTarget())) + " from the aligned target");
+        }
+        else if (t == 1.0)
+        {
+          // In place, S(1) is the target where it is.
+          Points placed = f.Positions;
+          core.Placement().Apply(1.0, placed);
+          if (MaxDistance(placed, c.X1) > tolerance)
+          {
+            meshes.Fail(k, c.Hazard + MethodName(options), "S(1) in place is " +
+                std::to_string(MaxDistance(placed, c.X1)) + " from the target");
+          }
         }
       }
       ++meshes.Morphed;
