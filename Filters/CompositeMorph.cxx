@@ -58,7 +58,10 @@ void MorphPolyData(vtkPolyData* source, vtkPolyData* target, vtkPolyData* before
   const std::string of = block.empty() ? "" : block + " of ";
   auto prepare = [&](PolyDataMorph& morph, vtkPolyData* a, vtkPolyData* b, const std::string& na,
                    const std::string& nb, double from, double to) {
-    const bool setUp = morph.Prepare(a, b, request.Options, { of + na, of + nb },
+    const PoseNames& n = request.Names;
+    const PoseNames names{ of + na, of + nb, n.SourceRole.empty() ? "" : of + n.SourceRole,
+      n.TargetRole.empty() ? "" : of + n.TargetRole };
+    const bool setUp = morph.Prepare(a, b, request.Options, names,
       [&](double v) { return progress(from + (to - from) * v); });
     if (setUp)
     {
@@ -189,9 +192,29 @@ MorphReport MorphDataObjects(vtkDataObject* source, vtkDataObject* target, const
         }
         return leaf;
       };
-      MorphPolyData(vtkPolyData::SafeDownCast(a), vtkPolyData::SafeDownCast(b),
-        request.Smooth ? neighbour(request.Before) : nullptr, request.Smooth ? neighbour(request.After) : nullptr,
-        request, block, it->GetCurrentFlatIndex(), share, offset, report, vtkPolyData::SafeDownCast(out));
+      try
+      {
+        MorphPolyData(vtkPolyData::SafeDownCast(a), vtkPolyData::SafeDownCast(b),
+          request.Smooth ? neighbour(request.Before) : nullptr, request.Smooth ? neighbour(request.After) : nullptr,
+          request, block, it->GetCurrentFlatIndex(), share, offset, report, vtkPolyData::SafeDownCast(out));
+      }
+      catch (const InputError& e)
+      {
+        // One block that cannot be morphed (quads, a mesh that differs
+        // between the poses) must not stop the rest of the scene.
+        out = vtkSmartPointer<vtkDataObject>::Take(a->NewInstance());
+        if (pa->GetNumberOfPoints() == pb->GetNumberOfPoints())
+        {
+          report.Warnings.push_back(block + " cannot be morphed (" + e.what() + "); it is interpolated linearly");
+          BlendPointSets(pa, pb, request.T, vtkPointSet::SafeDownCast(out));
+        }
+        else
+        {
+          report.Warnings.push_back(block + " cannot be morphed (" + e.what() + "); it holds " +
+            request.Names.Source + "'s");
+          out->ShallowCopy(a);
+        }
+      }
     }
     else if (pa && pb && pa->GetNumberOfPoints() == pb->GetNumberOfPoints())
     {

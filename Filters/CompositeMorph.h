@@ -56,9 +56,10 @@ struct MorphReport
 };
 
 /// `output` (of `source`'s type) is `source` morphed toward `target` at
-/// request.T. Plain polydata must be a surface or a skeleton; in a tree,
-/// other leaves are blended linearly. Throws InputError naming the pose
-/// (and the block), and Aborted when progress asks to stop.
+/// request.T. Plain polydata must be a surface or a skeleton (InputError
+/// naming the pose otherwise); in a tree, other leaves, and leaves the morph
+/// refuses, are blended linearly with a warning naming the block. Throws
+/// Aborted when progress asks to stop.
 MorphReport MorphDataObjects(vtkDataObject* source, vtkDataObject* target, const MorphRequest& request,
   vtkDataObject* output);
 

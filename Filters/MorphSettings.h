@@ -56,11 +56,12 @@ MorphOptions MorphOptionsOf(Filter* filter)
   return options;
 }
 
+/// Where frames go: `inPlace` carries them along the rigid motion between the poses.
 template <class Filter>
-FramePlacement FramePlacementOf(Filter* filter)
+FramePlacement FramePlacementOf(Filter* filter, bool inPlace)
 {
   FramePlacement placement;
-  placement.InterpolateRigidMotion = filter->GetInterpolateRigidMotion();
+  placement.InterpolateRigidMotion = inPlace;
   placement.Precision = filter->GetOutputPointsPrecision();
   return placement;
 }
@@ -74,7 +75,6 @@ void PrintMorphSettings(Filter* filter, std::ostream& os, vtkIndent indent)
   };
   auto onOff = [](bool on) { return on ? "On" : "Off"; };
   os << indent << "Alignment: " << onOff(filter->GetAlignment()) << "\n";
-  os << indent << "InterpolateRigidMotion: " << onOff(filter->GetInterpolateRigidMotion()) << "\n";
   os << indent << "Extrapolate: " << onOff(filter->GetExtrapolate()) << "\n";
   os << indent << "Method: " << name(MethodNames, 4, filter->GetMethod()) << "\n";
   os << indent << "RefinementIterations: " << filter->GetRefinementIterations() << "\n";

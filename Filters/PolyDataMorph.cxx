@@ -250,6 +250,17 @@ void PairAttributes(vtkDataSetAttributes* from, vtkDataSetAttributes* to, int as
       unpaired.push_back(std::string(kind) + " array '" + name + "' (" + why.str() + ")");
     }
   }
+  // Arrays only the target has are not in the output either.
+  for (int k = 0; k < to->GetNumberOfArrays(); ++k)
+  {
+    vtkDataArray* b = to->GetArray(k);
+    const char* name = b ? b->GetName() : nullptr;
+    if (name && !from->GetAbstractArray(name) && std::strcmp(name, DeviationArrayName) &&
+      std::strcmp(name, SpreadArrayName) && b != to->GetNormals())
+    {
+      unpaired.push_back(std::string(kind) + " array '" + name + "' (only in " + names.Target + ", left out)");
+    }
+  }
 }
 
 // The arrays of two poses that are interpolated, and (as sentences) those that are not.
@@ -425,10 +436,12 @@ bool PolyDataMorph::Prepare(vtkPolyData* source, vtkPolyData* target, const Morp
   ++this->Setups;
   static std::atomic<long long> serials{ 0 };
   this->Serial = ++serials;
-  const std::string unpaired = UnpairedArrays(source, target, names);
+  const PoseNames roles{ names.SourceRole.empty() ? names.Source : names.SourceRole,
+    names.TargetRole.empty() ? names.Target : names.TargetRole };
+  const std::string unpaired = UnpairedArrays(source, target, roles);
   if (!unpaired.empty())
   {
-    this->Warning = "not interpolated, taken from " + names.Source + ": " + unpaired;
+    this->Warning = "not interpolated, taken from " + roles.Source + ": " + unpaired;
   }
   this->Options = options;
   this->SourceStamps = StampsOf(source);

@@ -30,6 +30,9 @@ struct PoseNames
 {
   std::string Source;
   std::string Target;
+  /// How warnings about arrays name the poses, the same for every pair of a
+  /// series so that one warning covers them all (empty: Source and Target).
+  std::string SourceRole, TargetRole;
 };
 
 /// Where and how a frame is written.

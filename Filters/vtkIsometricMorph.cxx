@@ -209,7 +209,7 @@ int vtkIsometricMorph::RequestData(vtkInformation* vtkNotUsed(request),
   // Without extrapolation the morph holds its end poses outside [0, 1].
   ask.T = this->Extrapolate ? t : std::min(1.0, std::max(0.0, t));
   ask.Options = imorph::MorphOptionsOf(this);
-  ask.Placement = imorph::FramePlacementOf(this);
+  ask.Placement = imorph::FramePlacementOf(this, this->InterpolateRigidMotion);
   ask.Names = { PortName(0), PortName(1) };
   ask.MorphFor = [&](unsigned int leaf, int) -> imorph::PolyDataMorph& { return in.Morphs[leaf]; };
   ask.Progress = [this](double value) {
@@ -256,5 +256,6 @@ void vtkIsometricMorph::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "MorphTime: " << this->MorphTime << "\n";
   os << indent << "NumberOfTimeSteps: " << this->NumberOfTimeSteps << "\n";
+  os << indent << "InterpolateRigidMotion: " << (this->InterpolateRigidMotion ? "On" : "Off") << "\n";
   imorph::PrintMorphSettings(this, os, indent);
 }

@@ -151,10 +151,10 @@ vtkIsometricTemporalInterpolator::vtkIsometricTemporalInterpolator()
 {
   this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(1);
-  // Keep the keyframes of the current and the next segment: playing forward
-  // then reads every keyframe once.
+  // Keep the keyframes a frame reads (4 for a smooth one) and one more:
+  // playing forward then reads every keyframe once.
   this->CacheData = true;
-  this->NumberOfCacheEntries = 3;
+  this->NumberOfCacheEntries = 5;
 }
 
 //------------------------------------------------------------------------------
@@ -327,9 +327,12 @@ int vtkIsometricTemporalInterpolator::Execute(vtkInformation*,
   const size_t at = plan.Keyframe >= 0 ? 0 : static_cast<size_t>(std::find(keys.begin(), keys.end(), plan.Segment) - keys.begin());
   const int first = plan.Keyframe >= 0 ? plan.Keyframe : plan.Segment;
   const imorph::PoseNames names{ KeyframeName(first, in.Taus[first]),
-    wanted == 2 ? KeyframeName(first + 1, in.Taus[first + 1]) : std::string() };
+    wanted == 2 ? KeyframeName(first + 1, in.Taus[first + 1]) : std::string(), "the earlier keyframe",
+    "the later keyframe" };
   const imorph::MorphOptions options = imorph::MorphOptionsOf(this);
-  const imorph::FramePlacement placement = imorph::FramePlacementOf(this);
+  // Always in place: the keyframes are output where they are, and the
+  // in-betweens must meet them there.
+  const imorph::FramePlacement placement = imorph::FramePlacementOf(this, true);
   std::vector<std::string> warnings;
   try
   {
@@ -395,7 +398,8 @@ int vtkIsometricTemporalInterpolator::Execute(vtkInformation*,
 
   // Say which segment and where in it; warn once for what cannot be morphed.
   const int segment = plan.Keyframe >= 0 ? std::min(plan.Keyframe, static_cast<int>(in.Taus.size()) - 2) : plan.Segment;
-  const double local = plan.Keyframe >= 0 ? (plan.Keyframe > segment ? 1.0 : 0.0) : plan.Local;
+  const double local =
+    plan.Keyframe >= 0 ? (segment >= 0 && plan.Keyframe > segment ? 1.0 : 0.0) : plan.Local;
   auto stamp = [&](vtkDataObject* d) {
     vtkNew<vtkDoubleArray> s, l;
     s->SetName("Segment");

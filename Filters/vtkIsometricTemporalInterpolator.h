@@ -9,14 +9,15 @@
  * simulation output, motion-capture frames) and, at a requested time
  * between two keyframes, outputs the morph of vtkIsometricMorph between
  * them, in their real places (the rigid motion between them interpolated,
- * InterpolateRigidMotion). At a keyframe's time it outputs exactly that
- * keyframe. The segment [tau_k, tau_k+1] is morphed with the local time
+ * as vtkIsometricMorph's InterpolateRigidMotion does; always here, so that
+ * the in-betweens meet the keyframes where they are). At a keyframe's time
+ * it outputs exactly that keyframe. The segment [tau_k, tau_k+1] is morphed with the local time
  * (t - tau_k) / (tau_k+1 - tau_k); field data "Segment" (k) and
  * "MorphTime" (the local time) say which.
  *
  * Output time steps follow vtkTemporalInterpolator's settings:
  * DiscreteTimeStepInterval > 0 gives steps tau_0 + i * interval up to
- * tau_K; otherwise ResampleFactor > 0 splits every segment into that many
+ * tau_K (never past it; vtkTemporalInterpolator rounds the count up); otherwise ResampleFactor > 0 splits every segment into that many
  * steps, and the last keyframe is included (vtkTemporalInterpolator stops
  * one step short of it); both 0 give continuous time (TIME_RANGE only).
  * Outside [tau_0, tau_K] the output holds the first or last keyframe, or
@@ -48,12 +49,17 @@
  *
  * Caching: the setup of a segment (alignment, encoding, tree,
  * factorisation: the whole per-pair cost) is kept for the
- * NumberOfCachedSegments most recently used segments (default 2), so that
- * playing forward costs one setup per segment and one frame per step, and
- * scrubbing inside a segment costs no setup. Memory: each cached segment
- * holds what vtkIsometricMorph holds for one pair, at most about 1.5 KB per
- * triangle (the benchmark's peak). A keyframe whose points or cells change
- * (or any setting but the time ones) sets its segments up again.
+ * NumberOfCachedSegments most recently used segments (default 2, at least 3
+ * with SMOOTH), so that playing forward costs one setup per segment and one
+ * frame per step, and scrubbing inside a segment costs no setup. The last 5
+ * keyframes read are kept too; played forward, PIECEWISE reads each keyframe
+ * once, SMOOTH up to three times (its frames read 4 keyframes, and VTK's
+ * vtkMultiTimeStepAlgorithm reads them all again when one is missing). Memory: each cached
+ * segment holds, per block, what vtkIsometricMorph holds for one pair, at
+ * most about 1.5 KB per triangle (the benchmark's peak), plus for SMOOTH
+ * two velocity fields (48 bytes per point); the kept keyframes add their
+ * own size. Other keyframe times drop the cache; a keyframe whose points or
+ * cells change (or any setting but the time ones) sets its segments up again.
  *
  * The same methods and settings as vtkIsometricMorph; see there.
  *
@@ -132,9 +138,6 @@ public:
   vtkSetMacro(Alignment, bool);
   vtkGetMacro(Alignment, bool);
   vtkBooleanMacro(Alignment, bool);
-  vtkSetMacro(InterpolateRigidMotion, bool);
-  vtkGetMacro(InterpolateRigidMotion, bool);
-  vtkBooleanMacro(InterpolateRigidMotion, bool);
   vtkSetMacro(Extrapolate, bool);
   vtkGetMacro(Extrapolate, bool);
   vtkBooleanMacro(Extrapolate, bool);
@@ -176,7 +179,6 @@ protected:
   int NumberOfCachedSegments = 2;
   int Interpolation = PIECEWISE;
   bool Alignment = true;
-  bool InterpolateRigidMotion = true;
   bool Extrapolate = false;
   int Method = vtkIsometricMorph::REFINED;
   int RefinementIterations = 5;

@@ -98,18 +98,6 @@
           rigid motion is not morphed rigidly.
         </Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="InterpolateRigidMotion" command="SetInterpolateRigidMotion"
-                         number_of_elements="1" default_values="1">
-        <BooleanDomain name="bool"/>
-        <Documentation>
-          Keep each pose in its own place: the morph is computed on the
-          aligned poses, then carried along the rigid motion between them,
-          interpolated (rotation by quaternion SLERP, the centroid moved
-          linearly), so that t = 0 is the source and t = 1 the target where
-          they are. Off: the morph stays in the source's place and ends at the
-          target aligned onto the source.
-        </Documentation>
-      </IntVectorProperty>
       <IntVectorProperty name="Extrapolate" command="SetExtrapolate"
                          number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
@@ -232,6 +220,18 @@
       </InputProperty>
 
       <!-- Settings. -->
+      <IntVectorProperty name="InterpolateRigidMotion" command="SetInterpolateRigidMotion"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Keep each pose in its own place: the morph is computed on the
+          aligned poses, then carried along the rigid motion between them,
+          interpolated (rotation by quaternion SLERP, the centroid moved
+          linearly), so that t = 0 is the source and t = 1 the target where
+          they are. Off: the morph stays in the source's place and ends at the
+          target aligned onto the source.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="NumberOfTimeSteps" command="SetNumberOfTimeSteps"
                          number_of_elements="1" default_values="21">
         <IntRangeDomain name="range" min="2" max="100000"/>
@@ -329,8 +329,9 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>
           If above 0, the output time steps are the first keyframe's time
-          plus multiples of this interval, up to the last keyframe, and
-          ResampleFactor is ignored.
+          plus multiples of this interval, up to the last keyframe (never
+          past it, unlike the Temporal Interpolator, which rounds the count
+          up), and ResampleFactor is ignored.
         </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="ResampleFactor" command="SetResampleFactor"
@@ -394,7 +395,6 @@
         <Property name="Reconstruction"/>
         <Property name="StitchingWeights"/>
         <Property name="Alignment"/>
-        <Property name="InterpolateRigidMotion"/>
       </PropertyGroup>
       <PropertyGroup label="Advanced">
         <Property name="NumberOfCachedSegments"/>

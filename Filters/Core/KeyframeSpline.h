@@ -68,6 +68,9 @@ public:
 private:
   Eigen::VectorXd SplineLengths(double u) const;
 
+  // The neighbours' cores live in the caller's cache; the caller looks them
+  // up (setting them up if needed) before every Evaluate and calls Setup
+  // again whenever one of them was set up again.
   IsometricMorphCore* Before = nullptr;
   IsometricMorphCore* Here = nullptr;
   IsometricMorphCore* After = nullptr;

@@ -20,6 +20,10 @@
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkIntArray.h"
+#include "vtkLandmarkTransform.h"
+#include "vtkMatrix4x4.h"
+#include "vtkPartitionedDataSet.h"
+#include "vtkPartitionedDataSetCollection.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkTransform.h"
@@ -143,6 +147,66 @@ int main()
         "a rigidly moved copy keeps every edge length at t = " + test::Num(t));
       test::Check(MaxPointDistance(frame, source) > 0.1 * diagonal, "and moves at t = " + test::Num(t));
     }
+    // The path itself: the centroid moves linearly, and the pose turns by
+    // t times the motion's angle about one fixed axis (quaternion SLERP).
+    auto centroid = [](vtkPolyData* pd) {
+      double c[3] = { 0, 0, 0 };
+      for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
+      {
+        double p[3];
+        pd->GetPoint(i, p);
+        for (int k = 0; k < 3; ++k)
+        {
+          c[k] += p[k] / pd->GetNumberOfPoints();
+        }
+      }
+      return std::array<double, 3>{ c[0], c[1], c[2] };
+    };
+    auto turn = [&](vtkPolyData* pd, double axis[3]) {
+      vtkNew<vtkLandmarkTransform> fit;
+      fit->SetModeToRigidBody();
+      fit->SetSourceLandmarks(exact->GetPoints());
+      fit->SetTargetLandmarks(pd->GetPoints());
+      fit->Update();
+      double m[3][3];
+      for (int i = 0; i < 3; ++i)
+      {
+        for (int j = 0; j < 3; ++j)
+        {
+          m[i][j] = fit->GetMatrix()->GetElement(i, j);
+        }
+      }
+      double w[4];
+      vtkMath::Matrix3x3ToQuaternion(m, w);
+      const double angle = 2.0 * std::acos(std::min(1.0, std::abs(w[0])));
+      const double sign = w[0] < 0 ? -1.0 : 1.0;
+      const double n = std::sqrt(w[1] * w[1] + w[2] * w[2] + w[3] * w[3]);
+      for (int k = 0; k < 3; ++k)
+      {
+        axis[k] = n > 0 ? sign * w[k + 1] / n : 0.0;
+      }
+      return angle;
+    };
+    const std::array<double, 3> c0 = centroid(exact), c1 = centroid(copy);
+    double axis1[3];
+    const double full = turn(copy, axis1);
+    for (double t : { 0.2, 0.5, 0.9 })
+    {
+      vtkSmartPointer<vtkPolyData> frame = Frame(morph, t);
+      const std::array<double, 3> c = centroid(frame);
+      double off = 0.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        off = std::max(off, std::abs(c[k] - ((1 - t) * c0[k] + t * c1[k])));
+      }
+      test::CheckAtMost(off / diagonal, 1e-9, "the centroid moves linearly, at t = " + test::Num(t));
+      double axis[3];
+      const double angle = turn(frame, axis);
+      test::CheckAtMost(std::abs(angle - t * full), 1e-9, "the pose has turned by t times the angle at t = " + test::Num(t));
+      test::CheckAtMost(std::abs(vtkMath::Dot(axis, axis1) - 1.0), 1e-9, "about the motion's own axis at t = " + test::Num(t));
+    }
+    test::CheckAtMost(std::abs(full - vtkMath::RadiansFromDegrees(135.0)), 1e-9, "the copy is turned by 135 degrees");
+
     // Extrapolated, the copy keeps moving rigidly along the same motion.
     morph->ExtrapolateOn();
     vtkSmartPointer<vtkPolyData> past = Frame(morph, 1.5);
@@ -296,6 +360,27 @@ int main()
     test::Check(warnings->Count == 1 && warnings->Message.find("'markers'") != std::string::npos,
       "one warning over three frames, naming the point cloud: " + std::to_string(warnings->Count) + " " +
         warnings->Message);
+  }
+  // A partitioned dataset collection: one partition, the horse.
+  {
+    auto collect = [](vtkPolyData* pose) {
+      vtkNew<vtkPartitionedDataSet> parts;
+      parts->SetPartition(0, pose);
+      auto c = vtkSmartPointer<vtkPartitionedDataSetCollection>::New();
+      c->SetPartitionedDataSet(0, parts);
+      return c;
+    };
+    vtkNew<vtkIsometricMorph> collection;
+    collection->SetInputData(0, collect(source));
+    collection->SetTargetData(collect(target));
+    collection->UpdateTimeStep(0.5);
+    auto* out = vtkPartitionedDataSetCollection::SafeDownCast(collection->GetOutputDataObject(0));
+    vtkNew<vtkIsometricMorph> single;
+    single->SetInputData(0, source);
+    single->SetTargetData(target);
+    test::Check(out && out->GetPartitionedDataSet(0) &&
+        SamePointsBitwise(vtkPolyData::SafeDownCast(out->GetPartition(0, 0)), Frame(single, 0.5)),
+      "a partitioned dataset collection: its partition is the morph of the meshes");
   }
   return test::Finish("TestPosesInPlace");
 }

@@ -14,6 +14,7 @@
 #include "vtkCellArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkInformation.h"
+#include "vtkIntArray.h"
 #include "vtkInformationVector.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkMultiBlockDataSetAlgorithm.h"
@@ -309,6 +310,88 @@ int main()
     std::cout << "velocity jump at time 2: " << smoothJump << " smooth, " << piecewiseJump << " piecewise\n";
     test::CheckAtMost(smoothJump, 0.25 * piecewiseJump, "smooth: the velocity jump at time 2 against a quarter of piecewise's");
     test::Check(smooth->GetNumberOfSegmentSetups() == 2, "smooth: scrubbing around a keyframe costs no setup");
+  }
+
+  // The gallop's five keyframes: each read once when played forward (also
+  // smooth, whose frames read four), segments evicted and set up again when
+  // scrubbed back past the cache, arrays interpolated with one warning for
+  // the whole series, and a changed keyframe set up again.
+  {
+    vtkNew<PolyKeyframes> gallop;
+    int f = 0;
+    for (const char* file : { "horse-gallop-0001.ply", "horse-gallop-0010.ply", "horse-gallop-0020.ply",
+           "horse-gallop-0030.ply", "horse-gallop-0040.ply" })
+    {
+      vtkSmartPointer<vtkPolyData> pose = DeepCopyOf(ReadPose(file));
+      vtkNew<vtkDoubleArray> heat;
+      heat->SetName("Heat");
+      heat->SetNumberOfTuples(pose->GetNumberOfPoints());
+      for (vtkIdType i = 0; i < pose->GetNumberOfPoints(); ++i)
+      {
+        heat->SetValue(i, f * 10.0 + 0.001 * i);
+      }
+      pose->GetPointData()->AddArray(heat);
+      vtkNew<vtkIntArray> label;
+      label->SetName("Label");
+      label->SetNumberOfTuples(pose->GetNumberOfPoints());
+      label->Fill(f);
+      pose->GetPointData()->AddArray(label);
+      gallop->Frames[f++] = pose;
+    }
+    for (int mode : { vtkIsometricTemporalInterpolator::PIECEWISE, vtkIsometricTemporalInterpolator::SMOOTH })
+    {
+      const std::string name = mode == vtkIsometricTemporalInterpolator::SMOOTH ? "smooth" : "piecewise";
+      gallop->Executions = 0;
+      gallop->Modified();
+      vtkNew<vtkIsometricTemporalInterpolator> play;
+      vtkNew<ErrorCapture> warnings;
+      play->AddObserver(vtkCommand::WarningEvent, warnings);
+      play->SetInputConnection(gallop->GetOutputPort());
+      play->SetInterpolation(mode);
+      play->SetResampleFactor(4);
+      for (double time : TimeSteps(play))
+      {
+        play->UpdateTimeStep(time);
+      }
+      // VTK 9.2's vtkMultiTimeStepAlgorithm reads every keyframe of a request
+      // again when one is not in its cache: a smooth frame's four keyframes
+      // share three with the previous segment's, so they are read up to 3 times.
+      const bool smooth = mode == vtkIsometricTemporalInterpolator::SMOOTH;
+      test::Check(smooth ? gallop->Executions <= 15 : gallop->Executions == 5,
+        name + ": played forward, keyframes read " + std::to_string(gallop->Executions) + " times");
+      test::Check(play->GetNumberOfSegmentSetups() == 4,
+        name + ": played forward, 4 setups, got " + std::to_string(play->GetNumberOfSegmentSetups()));
+      test::Check(warnings->Count == 1 && warnings->Message.find("'Label'") != std::string::npos,
+        name + ": one warning for the integer array over the series, got " + std::to_string(warnings->Count) + ": " +
+          warnings->Message);
+      vtkSmartPointer<vtkPolyData> out = At(play, 2.25);
+      vtkDataArray* heat = out->GetPointData()->GetArray("Heat");
+      vtkDataArray* label = out->GetPointData()->GetArray("Label");
+      test::Check(heat && std::abs(heat->GetTuple1(7) - (20.0 + 0.25 * 10.0 + 0.007)) < 1e-9 && label &&
+          label->GetTuple1(7) == 2,
+        name + ": at 2.25 Heat is interpolated, Label is the earlier keyframe's");
+      // Back to the first segment, evicted by now: set up again, once.
+      const int played = play->GetNumberOfSegmentSetups();
+      At(play, 0.5);
+      At(play, 0.75);
+      const int evictions = play->GetNumberOfSegmentSetups() - played;
+      test::Check(smooth ? evictions == 2 : evictions == 1,
+        name + ": scrubbed back to segment 0: set up again (and, smooth, its neighbour), got " +
+          std::to_string(evictions));
+    }
+    {
+      vtkNew<vtkIsometricTemporalInterpolator> play;
+      play->SetInputConnection(gallop->GetOutputPort());
+      At(play, 0.5);
+      const int before = play->GetNumberOfSegmentSetups();
+      At(play, 0.6);
+      test::Check(play->GetNumberOfSegmentSetups() == before, "another time in the segment: no setup");
+      gallop->Frames[1] = DeepCopyOf(Moved(gallop->Frames[1]));
+      gallop->Modified();
+      vtkSmartPointer<vtkPolyData> moved = At(play, 0.6);
+      test::Check(play->GetNumberOfSegmentSetups() == before + 1, "a changed keyframe: its segment set up again");
+      test::Check(SamePointsBitwise(At(play, 1.0), gallop->Frames[1]), "and the changed keyframe is output");
+    }
   }
 
   // Multiblock: a mesh, a skeleton and a point cloud.

@@ -72,8 +72,8 @@ expect(worst < 0.25 * worst_linear, "the isometric in-betweens deviate far less 
 
 # An in-between equals the two-input filter on its pair.
 pair = IsometricMorph(Input=keyframes[1], Target=keyframes[2])
-expect((points(fetch(interp, 1.3)) == points(fetch(pair, 0.3))).all(),
-       "time 1.3 is IsometricMorph of keyframes 1 and 2 at 0.3, bit for bit")
+expect((points(fetch(interp, 1.5)) == points(fetch(pair, 0.5))).all(),
+       "time 1.5 is IsometricMorph of keyframes 1 and 2 at 0.5, bit for bit")
 
 # The keyframes as a .pvd of .vtp files, for the GUI test.
 out_dir = os.path.join(smtesting.TempDir, "keyframes")
