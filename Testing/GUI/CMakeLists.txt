@@ -2,7 +2,7 @@
 # ParaView's test utility (Qt testing), which compares the render view with
 # the baseline at the end.
 if (NOT TARGET ParaView::paraview)
-  foreach (test IN ITEMS GUI.TestGUIMorph GUI.mismatch-is-caught GUI.TestGUISequence)
+  foreach (test IN ITEMS GUI.TestGUIMorph GUI.mismatch-is-caught GUI.TestGUISequence GUI.sequence-mismatch-is-caught)
     isometricmorph_add_skipped_test(${test} "this ParaView has no GUI (paraview) to test")
   endforeach ()
   return ()
@@ -14,7 +14,9 @@ set(isometricmorph_plugin_dir "$<TARGET_FILE_DIR:IsometricMorph>")
 # with the VCR toolbar.
 function(isometricmorph_gui_script template file steps)
   set(GUI_STEPS ${steps})
-  set(GUI_KEYFRAMES "${PROJECT_BINARY_DIR}/Testing/Temporary/keyframes/horse-gallop.pvd")
+  # The bundled PLY keyframes as one file series (the file dialog groups
+  # horse-gallop-0001.ply ... -0040.ply as horse-gallop-..ply).
+  set(GUI_KEYFRAMES "${ISOMETRICMORPH_DATA_DIR}/horse-gallop-..ply")
   string(REPEAT
     "  <pqevent object=\"pqClientMainWindow/VCRToolbar/actionVCRNextFrame\" command=\"activate\" arguments=\"\" />\n"
     ${steps} GUI_NEXT_FRAME_EVENTS)
@@ -46,14 +48,20 @@ isometricmorph_add_checked_test(NAME GUI.mismatch-is-caught EXPECT_FAILURE
   EXPECT "Failed Image Test"
   COMMAND ${gui_mismatch})
 
-# A keyframe series played through the VCR toolbar (the keyframes are the
-# pvpython series test's .pvd).
+# A keyframe series played through the VCR toolbar.
 isometricmorph_gui_script(TestGUISequence.xml.in "${CMAKE_CURRENT_BINARY_DIR}/TestGUISequence.xml" 15)
 isometricmorph_gui_command(gui_sequence "${CMAKE_CURRENT_BINARY_DIR}/TestGUISequence.xml"
   "${PROJECT_BINARY_DIR}/Testing/Temporary" TestGUISequence.png)
 add_test(NAME GUI.TestGUISequence COMMAND ${gui_sequence})
-set_tests_properties(GUI.TestGUISequence PROPERTIES FIXTURES_REQUIRED keyframe_series)
+# Stopped at 10 steps (keyframe 1, at time 1) it must not match the
+# in-between's baseline.
+isometricmorph_gui_script(TestGUISequence.xml.in "${CMAKE_CURRENT_BINARY_DIR}/TestGUISequence-t1.xml" 10)
+isometricmorph_gui_command(gui_sequence_mismatch "${CMAKE_CURRENT_BINARY_DIR}/TestGUISequence-t1.xml"
+  "${PROJECT_BINARY_DIR}/Testing/Temporary/mismatch" TestGUISequence.png)
+isometricmorph_add_checked_test(NAME GUI.sequence-mismatch-is-caught EXPECT_FAILURE
+  EXPECT "Failed Image Test"
+  COMMAND ${gui_sequence_mismatch})
 
 # The GUI and the pvpython image test each open a window: keep them apart.
-set_tests_properties(GUI.TestGUIMorph GUI.mismatch-is-caught GUI.TestGUISequence PROPERTIES
+set_tests_properties(GUI.TestGUIMorph GUI.mismatch-is-caught GUI.TestGUISequence GUI.sequence-mismatch-is-caught PROPERTIES
   LABELS image RUN_SERIAL ON TIMEOUT 300)

@@ -32,7 +32,7 @@ isometricmorph_add_checked_test(NAME Python.mismatch-is-caught EXPECT_FAILURE
 set_tests_properties(Python.TestPluginImage Python.mismatch-is-caught PROPERTIES LABELS image)
 
 # The temporal interpolator on a PLY file series, 41 steps played, and its
-# rendering at time 1.5; it also writes the keyframes as a .pvd for the GUI test.
+# rendering at time 1.5.
 isometricmorph_add_checked_test(NAME Python.TestTemporalSeries
   EXPECT "41 steps played, keyframes exact, image matches its baseline"
   COMMAND "${PVPYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestTemporalSeries.py"
@@ -40,7 +40,7 @@ isometricmorph_add_checked_test(NAME Python.TestTemporalSeries
           -V "${PROJECT_SOURCE_DIR}/Testing/Baselines/TestTemporalSeries.png"
           -T "${python_image_dir}" --threshold 0.05)
 # It renders while fetching 41 steps, the longest GL session of the tests: run it alone.
-set_tests_properties(Python.TestTemporalSeries PROPERTIES LABELS image FIXTURES_SETUP keyframe_series RUN_SERIAL ON)
+set_tests_properties(Python.TestTemporalSeries PROPERTIES LABELS image RUN_SERIAL ON)
 
 # The demo's renderers (./run.sh demo), so the demo cannot silently break.
 set(demo_render_done "rendered 5 frames into")

@@ -4,10 +4,8 @@
 # keyframe step is that keyframe exactly; an in-between step is the two-input
 # IsometricMorph of its pair, bit for bit, each pose in its own place, with
 # small length deviations (far below the linear blend's). The render view at
-# time 1.5 is compared with its baseline. It also writes the keyframes as a
-# .pvd series for the GUI test.
+# time 1.5 is compared with its baseline.
 #   pvpython TestTemporalSeries.py <plugin> -D <data> -V <baseline.png> -T <dir> --threshold <t>
-import os
 import sys
 
 from paraview import servermanager, smtesting
@@ -74,20 +72,6 @@ expect(worst < 0.25 * worst_linear, "the isometric in-betweens deviate far less 
 pair = IsometricMorph(Input=keyframes[1], Target=keyframes[2])
 expect((points(fetch(interp, 1.5)) == points(fetch(pair, 0.5))).all(),
        "time 1.5 is IsometricMorph of keyframes 1 and 2 at 0.5, bit for bit")
-
-# The keyframes as a .pvd of .vtp files, for the GUI test.
-out_dir = os.path.join(smtesting.TempDir, "keyframes")
-os.makedirs(out_dir, exist_ok=True)
-entries = []
-for k, r in enumerate(keyframes):
-    name = "horse-gallop-%d.vtp" % k
-    # Inline binary data: with Debian 12's current expat (2.5.0-1+deb12u5)
-    # ParaView 5.11 cannot read appended data back.
-    SaveData(os.path.join(out_dir, name), proxy=r, DataMode="Binary")
-    entries.append('    <DataSet timestep="%d" file="%s"/>' % (k, name))
-with open(os.path.join(out_dir, "horse-gallop.pvd"), "w") as pvd:
-    pvd.write('<?xml version="1.0"?>\n<VTKFile type="Collection" version="0.1">\n  <Collection>\n')
-    pvd.write("\n".join(entries) + "\n  </Collection>\n</VTKFile>\n")
 
 view = CreateRenderView()
 view.ViewSize = [400, 300]
