@@ -16,8 +16,8 @@ JOBS=$(nproc)
 # Debian 12 packages: ParaView 5.11 and its development files, the dev
 # packages its CMake configuration looks for (Qt5 and VTK's third-party
 # libraries; each one was found missing by configuring against a bare
-# paraview-dev), Eigen, the Boost Graph Library and CHOLMOD for the core, and Xvfb for
-# rendering without a display.
+# paraview-dev), Eigen, the Boost Graph Library and CHOLMOD for the core, Xvfb for
+# rendering without a display, and mpiexec for the MPI tests.
 PACKAGES=(
   cmake ninja-build g++ pkg-config
   paraview paraview-dev python3-paraview
@@ -25,7 +25,7 @@ PACKAGES=(
   qtbase5-dev qttools5-dev libqt5svg5-dev qtxmlpatterns5-dev-tools libqt5x11extras5-dev libqt5opengl5-dev
   libutfcpp-dev libhdf5-dev libogg-dev libtheora-dev libswscale-dev libavformat-dev libavcodec-dev
   libfreetype-dev libgl2ps-dev libnetcdf-dev
-  libgdal-dev libopenmpi-dev libglew-dev libdouble-conversion-dev
+  libgdal-dev libopenmpi-dev openmpi-bin libglew-dev libdouble-conversion-dev
   xvfb xauth python3-matplotlib
 )
 

@@ -36,10 +36,10 @@ endfunction()
 # EXPECT (its proof of having done the work). With EXPECT_FAILURE, a negative
 # control: COMMAND must fail, with output matching EXPECT.
 function(isometricmorph_add_checked_test)
-  cmake_parse_arguments(PARSE_ARGV 0 arg "EXPECT_FAILURE" "NAME;EXPECT" "COMMAND")
+  cmake_parse_arguments(PARSE_ARGV 0 arg "EXPECT_FAILURE" "NAME;EXPECT;REJECT" "COMMAND")
   add_test(NAME "${arg_NAME}"
     COMMAND "${CMAKE_COMMAND}" "-DEXPECT=${arg_EXPECT}" "-DEXPECT_FAILURE=${arg_EXPECT_FAILURE}"
-      -P "${_isometricmorph_run_checked}" -- ${arg_COMMAND})
+      "-DREJECT=${arg_REJECT}" -P "${_isometricmorph_run_checked}" -- ${arg_COMMAND})
 endfunction()
 
 # A test whose optional dependency is missing: it shows in CTest's summary as

@@ -1,10 +1,12 @@
 # Runs the command given after "--" and judges it by both its exit code and
 # its output, so that neither can hide the other (a pass regular expression
 # alone makes CTest ignore the exit code):
-#   cmake -DEXPECT=<regex> [-DEXPECT_FAILURE=ON] -P RunChecked.cmake -- <command> [args...]
+#   cmake -DEXPECT=<regex> [-DEXPECT_FAILURE=ON] [-DREJECT=<regex>] -P RunChecked.cmake -- <command> [args...]
 # Passes when the command exits 0 and its output (stdout and stderr) matches
 # EXPECT; with EXPECT_FAILURE, when it exits non-zero and its output matches
 # EXPECT (a negative control: the failure must be the one expected, not any).
+# With REJECT, output matching it fails the test whatever the exit code (an
+# error printed by another MPI rank does not change the exit code).
 set(command)
 set(after_separator OFF)
 math(EXPR last "${CMAKE_ARGC} - 1")
@@ -21,6 +23,9 @@ endif ()
 
 execute_process(COMMAND ${command} RESULT_VARIABLE rc OUTPUT_VARIABLE output ERROR_VARIABLE output)
 message("${output}")
+if (DEFINED REJECT AND NOT REJECT STREQUAL "" AND output MATCHES "${REJECT}")
+  message(FATAL_ERROR "the output matches '${REJECT}', which it must not")
+endif ()
 if (NOT output MATCHES "${EXPECT}")
   message(FATAL_ERROR "the output does not match '${EXPECT}' (exit code ${rc})")
 endif ()

@@ -6,8 +6,8 @@ set(classes
 # The adapters both filters share; private, so not wrapped and not installed.
 vtk_module_add_module(IsometricMorph::IsometricMorphFilters
   CLASSES ${classes}
-  SOURCES CompositeMorph.cxx PolyDataMorph.cxx $<TARGET_OBJECTS:IsometricMorphCore>
-  PRIVATE_HEADERS CompositeMorph.h PolyDataMorph.h MorphSettings.h)
+  SOURCES CompositeMorph.cxx ParallelPieces.cxx PolyDataMorph.cxx $<TARGET_OBJECTS:IsometricMorphCore>
+  PRIVATE_HEADERS CompositeMorph.h ParallelPieces.h PolyDataMorph.h MorphSettings.h)
 # The core's headers stay private: they are not part of the installed API and
 # are not fed to ParaView's client-server wrapper.
 vtk_module_include(IsometricMorph::IsometricMorphFilters

@@ -3,6 +3,7 @@
 
 #include "CompositeMorph.h"
 #include "MorphSettings.h"
+#include "ParallelPieces.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -197,6 +198,12 @@ int vtkIsometricMorph::RequestData(vtkInformation* vtkNotUsed(request),
   const double t = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())
     ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())
     : this->MorphTime;
+  // On several ranks an empty piece of both poses is a rank with nothing to do.
+  if (source && target && source->GetNumberOfElements(vtkDataObject::POINT) == 0 &&
+    target->GetNumberOfElements(vtkDataObject::POINT) == 0 && imorph::OnSeveralRanks())
+  {
+    return 1;
+  }
   const std::string problem = RequestProblem(source, target, t);
   if (!problem.empty())
   {

@@ -3,6 +3,7 @@
 
 #include "CompositeMorph.h"
 #include "MorphSettings.h"
+#include "ParallelPieces.h"
 
 #include "vtkCellData.h"
 #include "vtkDataObjectTree.h"
@@ -334,6 +335,14 @@ int vtkIsometricTemporalInterpolator::Execute(vtkInformation*,
   // in-betweens must meet them there.
   const imorph::FramePlacement placement = imorph::FramePlacementOf(this, true);
   std::vector<std::string> warnings;
+  // On several ranks, empty pieces of every keyframe read are a rank with nothing to do.
+  if (imorph::OnSeveralRanks() &&
+    std::all_of(inputs.begin(), inputs.end(),
+      [](const vtkSmartPointer<vtkDataObject>& d) { return d->GetNumberOfElements(vtkDataObject::POINT) == 0; }))
+  {
+    output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), time);
+    return 1;
+  }
   try
   {
     if (wanted == 1)
