@@ -198,9 +198,18 @@ int vtkIsometricMorph::RequestData(vtkInformation* vtkNotUsed(request),
   const double t = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())
     ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())
     : this->MorphTime;
-  // On several ranks an empty piece of both poses is a rank with nothing to do.
-  if (source && target && source->GetNumberOfElements(vtkDataObject::POINT) == 0 &&
-    target->GetNumberOfElements(vtkDataObject::POINT) == 0 && imorph::OnSeveralRanks())
+  // On several ranks: a pose split over ranks cannot be morphed yet (every
+  // rank says so); an empty piece of both poses is a rank with nothing to do.
+  const bool holdsSource = source && source->GetNumberOfElements(vtkDataObject::POINT) > 0;
+  const bool holdsTarget = target && target->GetNumberOfElements(vtkDataObject::POINT) > 0;
+  const std::string split =
+    imorph::SplitPosesProblem({ { PortName(0), holdsSource }, { PortName(1), holdsTarget } });
+  if (!split.empty())
+  {
+    vtkErrorMacro(<< split);
+    return 1;
+  }
+  if (source && target && !holdsSource && !holdsTarget && imorph::OnSeveralRanks())
   {
     return 1;
   }

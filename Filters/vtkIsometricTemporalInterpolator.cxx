@@ -335,7 +335,20 @@ int vtkIsometricTemporalInterpolator::Execute(vtkInformation*,
   // in-betweens must meet them there.
   const imorph::FramePlacement placement = imorph::FramePlacementOf(this, true);
   std::vector<std::string> warnings;
-  // On several ranks, empty pieces of every keyframe read are a rank with nothing to do.
+  // On several ranks: keyframes split over ranks cannot be morphed yet
+  // (every rank says so); empty pieces of every keyframe read are a rank
+  // with nothing to do.
+  std::vector<std::pair<std::string, bool>> held;
+  for (size_t i = 0; i < inputs.size(); ++i)
+  {
+    held.emplace_back(KeyframeName(keys[i], in.Taus[keys[i]]), inputs[i]->GetNumberOfElements(vtkDataObject::POINT) > 0);
+  }
+  const std::string split = imorph::SplitPosesProblem(held);
+  if (!split.empty())
+  {
+    vtkErrorMacro(<< split);
+    return 1;
+  }
   if (imorph::OnSeveralRanks() &&
     std::all_of(inputs.begin(), inputs.end(),
       [](const vtkSmartPointer<vtkDataObject>& d) { return d->GetNumberOfElements(vtkDataObject::POINT) == 0; }))

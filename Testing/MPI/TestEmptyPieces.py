@@ -37,6 +37,24 @@ for name, (proxy, time) in sorted(frames.items()):
         print("FAILED: %s differs from the serial output" % name)
         failures += 1
 if mode == "serial":
+    # Each pose also as a partitioned .pvtp of two pieces (its triangles on
+    # either side of a plane, inline binary data) for the split-poses test:
+    # the XML partitioned reader gives each rank a piece.
+    for frame in (1, 10, 20):
+        pose = PLYReader(FileNames=[data + "/horse-gallop-%04d.ply" % frame])
+        pieces = []
+        for piece in (0, 1):
+            cut = Clip(Input=pose, ClipType="Plane", Crinkleclip=1, Invert=piece)
+            cut.ClipType.Normal = [0.0, 0.0, 1.0]
+            half = ExtractSurface(Input=cut)
+            name = "horse-%d-piece%d.vtp" % (frame, piece)
+            SaveData(os.path.join(folder, name), proxy=half, DataMode="Binary")
+            pieces.append('    <Piece Source="%s"/>' % name)
+        with open(os.path.join(folder, "horse-%d.pvtp" % frame), "w") as pvtp:
+            pvtp.write('<?xml version="1.0"?>\n<VTKFile type="PPolyData" version="0.1">\n'
+                       '  <PPolyData GhostLevel="0">\n    <PPoints><PDataArray type="Float32" '
+                       'NumberOfComponents="3"/></PPoints>\n' + "\n".join(pieces) +
+                       '\n  </PPolyData>\n</VTKFile>\n')
     print("saved %d serial frames" % len(frames))
 elif failures == 0:
     print("%d frames match the serial output" % len(frames))
