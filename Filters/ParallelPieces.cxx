@@ -1,8 +1,23 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ParallelPieces.h"
 
+#include "MeshTypes.h"
+#include "PolyDataMorph.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCellType.h"
 #include "vtkCommunicator.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
 #include "vtkMultiProcessController.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+
+#include <algorithm>
+#include <map>
+#include <tuple>
 
 namespace imorph
 {
@@ -24,24 +39,227 @@ int RanksHolding(bool holdsPoints)
   return all;
 }
 
-std::string SplitPosesProblem(const std::vector<std::pair<std::string, bool>>& poses)
+bool AnySplit(const std::vector<bool>& holdsPoints)
 {
   if (!OnSeveralRanks())
   {
-    return "";
+    return false;
   }
-  // Every rank asks about every pose, in the same order, so that none waits.
-  std::string problem;
-  for (const auto& [name, holdsPoints] : poses)
+  bool split = false;
+  for (bool holds : holdsPoints)
   {
-    const int ranks = RanksHolding(holdsPoints);
-    if (ranks > 1 && problem.empty())
-    {
-      problem = name + " is split over " + std::to_string(ranks) +
-        " ranks; the morph needs each pose whole on one rank (gathering pieces by global point id is not "
-        "supported yet): read the poses with serial readers, without RedistributeDataSet or partitioned files";
-    }
+    split = RanksHolding(holds) > 1 || split; // every rank reduces every pose
   }
-  return problem;
+  return split;
+}
+
+namespace
+{
+vtkDataArray* PointIds(vtkPolyData* pd)
+{
+  vtkDataArray* ids = pd->GetPointData()->GetGlobalIds();
+  return ids ? ids : pd->GetPointData()->GetArray("GlobalPointIds");
+}
+
+vtkDataArray* CellIds(vtkPolyData* pd)
+{
+  vtkDataArray* ids = pd->GetCellData()->GetGlobalIds();
+  return ids ? ids : pd->GetCellData()->GetArray("GlobalCellIds");
+}
+
+// vtkPolyData's own order of cell kinds: vertices, lines, polygons, strips.
+int KindOf(int cellType)
+{
+  switch (cellType)
+  {
+    case VTK_VERTEX:
+    case VTK_POLY_VERTEX:
+      return 0;
+    case VTK_LINE:
+    case VTK_POLY_LINE:
+      return 1;
+    case VTK_TRIANGLE_STRIP:
+      return 3;
+    default:
+      return 2;
+  }
+}
+
+// A cell as gathered: its kind, its points' global ids, its global cell id (-1: none).
+struct CellRecord
+{
+  vtkIdType Global;
+  int Kind;
+  std::vector<vtkIdType> Points;
+  bool operator<(const CellRecord& o) const
+  {
+    if (this->Global != o.Global)
+    {
+      return this->Global < o.Global;
+    }
+    return std::tie(this->Kind, this->Points) < std::tie(o.Kind, o.Points);
+  }
+};
+}
+
+WholePose GatherPose(vtkPolyData* piece, const std::string& name)
+{
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  const vtkIdType n = piece->GetNumberOfPoints();
+  vtkDataArray* pointIds = PointIds(piece);
+  vtkDataArray* cellIds = CellIds(piece);
+  int missing = n > 0 && !pointIds ? 1 : 0, anyMissing = 0;
+  controller->AllReduce(&missing, &anyMissing, 1, vtkCommunicator::MAX_OP);
+  if (anyMissing)
+  {
+    throw InputError(name + " is split over the ranks without GlobalPointIds, so its pieces cannot be put "
+      "together: apply Generate Global Ids to the whole pose before it is split (or read it with a serial reader)");
+  }
+  // Points as (global id, x, y, z); cells as (global id, kind, count, point ids...).
+  vtkNew<vtkDoubleArray> points, allPoints;
+  points->SetNumberOfComponents(4);
+  points->SetNumberOfTuples(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3];
+    piece->GetPoint(i, p);
+    const double row[4] = { static_cast<double>(static_cast<vtkIdType>(pointIds->GetTuple1(i))), p[0], p[1], p[2] };
+    points->SetTypedTuple(i, row);
+  }
+  vtkNew<vtkIdTypeArray> cells, allCells;
+  std::vector<CellRecord> local;
+  for (vtkIdType c = 0; c < piece->GetNumberOfCells(); ++c)
+  {
+    vtkIdType npts;
+    const vtkIdType* ids;
+    piece->GetCellPoints(c, npts, ids);
+    CellRecord r{ cellIds ? static_cast<vtkIdType>(cellIds->GetTuple1(c)) : -1, KindOf(piece->GetCellType(c)), {} };
+    cells->InsertNextValue(r.Global);
+    cells->InsertNextValue(r.Kind);
+    cells->InsertNextValue(npts);
+    for (vtkIdType k = 0; k < npts; ++k)
+    {
+      r.Points.push_back(static_cast<vtkIdType>(pointIds->GetTuple1(ids[k])));
+      cells->InsertNextValue(r.Points.back());
+    }
+    local.push_back(std::move(r));
+  }
+  allPoints->SetNumberOfComponents(4);
+  controller->AllGatherV(points, allPoints);
+  controller->AllGatherV(cells, allCells);
+
+  WholePose pose;
+  vtkIdType total = 0;
+  for (vtkIdType i = 0; i < allPoints->GetNumberOfTuples(); ++i)
+  {
+    total = std::max(total, static_cast<vtkIdType>(allPoints->GetComponent(i, 0)) + 1);
+  }
+  vtkNew<vtkPoints> wholePoints;
+  wholePoints->SetDataTypeToDouble();
+  wholePoints->SetNumberOfPoints(total);
+  std::vector<char> seen(static_cast<size_t>(total), 0);
+  for (vtkIdType i = 0; i < allPoints->GetNumberOfTuples(); ++i)
+  {
+    double row[4];
+    allPoints->GetTypedTuple(i, row);
+    const vtkIdType g = static_cast<vtkIdType>(row[0]);
+    if (g < 0)
+    {
+      throw InputError(name + " has a negative global point id");
+    }
+    wholePoints->SetPoint(g, row + 1);
+    seen[g] = 1;
+  }
+  const auto hole = std::find(seen.begin(), seen.end(), 0);
+  if (hole != seen.end())
+  {
+    throw InputError(name + ": no piece holds global point id " + std::to_string(hole - seen.begin()) +
+      "; the global point ids must number the whole pose's points 0 .. N - 1");
+  }
+  std::vector<CellRecord> records;
+  for (vtkIdType k = 0; k < allCells->GetNumberOfValues();)
+  {
+    CellRecord r{ allCells->GetValue(k), static_cast<int>(allCells->GetValue(k + 1)), {} };
+    const vtkIdType npts = allCells->GetValue(k + 2);
+    r.Points.assign(allCells->GetPointer(k + 3), allCells->GetPointer(k + 3) + npts);
+    k += 3 + npts;
+    records.push_back(std::move(r));
+  }
+  // Each cell once (pieces may share cells), in a rank-independent order.
+  std::sort(records.begin(), records.end());
+  records.erase(std::unique(records.begin(), records.end(),
+                  [](const CellRecord& a, const CellRecord& b) { return !(a < b) && !(b < a); }),
+    records.end());
+  vtkNew<vtkCellArray> kinds[4];
+  std::map<CellRecord, vtkIdType> index[4];
+  for (const CellRecord& r : records)
+  {
+    index[r.Kind][r] = kinds[r.Kind]->GetNumberOfCells();
+    kinds[r.Kind]->InsertNextCell(static_cast<vtkIdType>(r.Points.size()), r.Points.data());
+  }
+  pose.Whole = vtkSmartPointer<vtkPolyData>::New();
+  pose.Whole->SetPoints(wholePoints);
+  pose.Whole->SetVerts(kinds[0]);
+  pose.Whole->SetLines(kinds[1]);
+  pose.Whole->SetPolys(kinds[2]);
+  pose.Whole->SetStrips(kinds[3]);
+  vtkIdType offset[4] = { 0, kinds[0]->GetNumberOfCells(), 0, 0 };
+  offset[2] = offset[1] + kinds[1]->GetNumberOfCells();
+  offset[3] = offset[2] + kinds[2]->GetNumberOfCells();
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    pose.PointOfLocal.push_back(static_cast<vtkIdType>(pointIds->GetTuple1(i)));
+  }
+  for (const CellRecord& r : local)
+  {
+    pose.CellOfLocal.push_back(offset[r.Kind] + index[r.Kind][r]);
+  }
+  return pose;
+}
+
+void ScatterFrame(vtkPolyData* whole, vtkPolyData* piece, const WholePose& map, vtkPolyData* output)
+{
+  output->ShallowCopy(piece);
+  vtkNew<vtkPoints> points;
+  points->SetDataType(piece->GetPoints() ? piece->GetPoints()->GetDataType() : VTK_DOUBLE);
+  points->SetNumberOfPoints(piece->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < piece->GetNumberOfPoints(); ++i)
+  {
+    points->SetPoint(i, whole->GetPoint(map.PointOfLocal[i]));
+  }
+  output->SetPoints(points);
+  output->GetPointData()->SetNormals(nullptr);
+  output->GetCellData()->SetNormals(nullptr);
+  // The whole frame's own arrays (deviations, spread, anything the morph
+  // wrote), taken for this piece's points and cells.
+  auto take = [](vtkDataSetAttributes* from, vtkDataSetAttributes* to, const std::vector<vtkIdType>& rows) {
+    for (int k = 0; k < from->GetNumberOfArrays(); ++k)
+    {
+      vtkDataArray* a = from->GetArray(k);
+      if (!a || !a->GetName())
+      {
+        continue;
+      }
+      vtkSmartPointer<vtkDataArray> b = vtkSmartPointer<vtkDataArray>::Take(a->NewInstance());
+      b->SetName(a->GetName());
+      b->SetNumberOfComponents(a->GetNumberOfComponents());
+      b->SetNumberOfTuples(static_cast<vtkIdType>(rows.size()));
+      for (size_t r = 0; r < rows.size(); ++r)
+      {
+        b->SetTuple(static_cast<vtkIdType>(r), rows[r], a);
+      }
+      to->AddArray(b);
+    }
+  };
+  take(whole->GetPointData(), output->GetPointData(), map.PointOfLocal);
+  take(whole->GetCellData(), output->GetCellData(), map.CellOfLocal);
+  if (!piece->GetPointData()->GetScalars() && !piece->GetCellData()->GetScalars() &&
+    output->GetCellData()->GetArray(DeviationArrayName))
+  {
+    output->GetCellData()->SetActiveScalars(DeviationArrayName);
+  }
+  vtkNew<vtkFieldData> fd;
+  fd->ShallowCopy(whole->GetFieldData());
+  output->SetFieldData(fd);
 }
 }

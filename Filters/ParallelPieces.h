@@ -2,9 +2,14 @@
 // Under MPI (pvbatch, pvserver) every rank runs the filter on its own piece
 // of the data, and a piece can be empty: a serial reader gives rank 0
 // everything and the other ranks nothing. That is the normal state of a
-// rank, not an error.
+// rank, not an error. A pose split over several ranks (a partitioned file,
+// RedistributeDataSet) is gathered whole by global point id, morphed on
+// every rank, and each rank gets its own piece back.
 #ifndef imorph_ParallelPieces_h
 #define imorph_ParallelPieces_h
+
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 
 #include <string>
 #include <utility>
@@ -19,10 +24,30 @@ bool OnSeveralRanks();
 /// same request (the filters run on every rank together). 1 when serial.
 int RanksHolding(bool holdsPoints);
 
-/// The error for poses split over several ranks ("" when each lies whole on
-/// one rank): the morph needs every pose whole, and gathering the pieces by
-/// global point id is not built yet.
-std::string SplitPosesProblem(const std::vector<std::pair<std::string, bool>>& poses);
+/// Whether any of the poses (each given by whether this rank's piece has
+/// points) is split over several ranks. Every rank must ask about the same
+/// poses in the same order.
+bool AnySplit(const std::vector<bool>& holdsPoints);
+
+/// A pose gathered whole, on every rank, from every rank's piece: points in
+/// global point id order, cells in global cell id order (without
+/// GlobalCellIds, in the order of their global point ids), each only once.
+struct WholePose
+{
+  vtkSmartPointer<vtkPolyData> Whole;
+  /// This rank's points and cells: their index in Whole.
+  std::vector<vtkIdType> PointOfLocal, CellOfLocal;
+};
+
+/// Gathers a split pose by its pieces' GlobalPointIds (and GlobalCellIds
+/// where present). Every rank must call it for the same pose. Throws
+/// InputError, on every rank, naming the pose when a piece has no global
+/// point ids or they do not number the points 0 .. N - 1.
+WholePose GatherPose(vtkPolyData* piece, const std::string& name);
+
+/// `output` is this rank's piece of the pose with the points, the morph's
+/// arrays and the field data of the whole morphed frame `whole`.
+void ScatterFrame(vtkPolyData* whole, vtkPolyData* piece, const WholePose& map, vtkPolyData* output);
 }
 
 #endif

@@ -198,22 +198,17 @@ int vtkIsometricMorph::RequestData(vtkInformation* vtkNotUsed(request),
   const double t = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())
     ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())
     : this->MorphTime;
-  // On several ranks: a pose split over ranks cannot be morphed yet (every
-  // rank says so); an empty piece of both poses is a rank with nothing to do.
+  // On several ranks: poses split over the ranks are gathered whole (every
+  // rank takes part); an empty piece of both whole poses is a rank with
+  // nothing to do.
   const bool holdsSource = source && source->GetNumberOfElements(vtkDataObject::POINT) > 0;
   const bool holdsTarget = target && target->GetNumberOfElements(vtkDataObject::POINT) > 0;
-  const std::string split =
-    imorph::SplitPosesProblem({ { PortName(0), holdsSource }, { PortName(1), holdsTarget } });
-  if (!split.empty())
-  {
-    vtkErrorMacro(<< split);
-    return 1;
-  }
-  if (source && target && !holdsSource && !holdsTarget && imorph::OnSeveralRanks())
+  const bool split = imorph::AnySplit({ holdsSource, holdsTarget });
+  if (!split && source && target && !holdsSource && !holdsTarget && imorph::OnSeveralRanks())
   {
     return 1;
   }
-  const std::string problem = RequestProblem(source, target, t);
+  const std::string problem = split ? "" : RequestProblem(source, target, t);
   if (!problem.empty())
   {
     vtkErrorMacro(<< problem);
@@ -234,7 +229,25 @@ int vtkIsometricMorph::RequestData(vtkInformation* vtkNotUsed(request),
   };
   try
   {
-    const imorph::MorphReport report = imorph::MorphDataObjects(source, target, ask, output);
+    imorph::MorphReport report;
+    if (split)
+    {
+      auto* sourcePiece = vtkPolyData::SafeDownCast(source);
+      auto* targetPiece = vtkPolyData::SafeDownCast(target);
+      if (!sourcePiece || !targetPiece)
+      {
+        throw imorph::InputError("the poses are split over the ranks as blocks; only polydata pieces are gathered");
+      }
+      const imorph::WholePose wholeSource = imorph::GatherPose(sourcePiece, PortName(0));
+      const imorph::WholePose wholeTarget = imorph::GatherPose(targetPiece, PortName(1));
+      vtkNew<vtkPolyData> whole;
+      report = imorph::MorphDataObjects(wholeSource.Whole, wholeTarget.Whole, ask, whole);
+      imorph::ScatterFrame(whole, sourcePiece, wholeSource, vtkPolyData::SafeDownCast(output));
+    }
+    else
+    {
+      report = imorph::MorphDataObjects(source, target, ask, output);
+    }
     std::ostringstream fresh;
     for (const std::string& w : report.Warnings)
     {

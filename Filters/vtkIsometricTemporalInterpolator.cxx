@@ -335,29 +335,37 @@ int vtkIsometricTemporalInterpolator::Execute(vtkInformation*,
   // in-betweens must meet them there.
   const imorph::FramePlacement placement = imorph::FramePlacementOf(this, true);
   std::vector<std::string> warnings;
-  // On several ranks: keyframes split over ranks cannot be morphed yet
-  // (every rank says so); empty pieces of every keyframe read are a rank
+  // On several ranks: keyframes split over the ranks are gathered whole
+  // (every rank takes part); empty pieces of every keyframe read are a rank
   // with nothing to do.
-  std::vector<std::pair<std::string, bool>> held;
-  for (size_t i = 0; i < inputs.size(); ++i)
+  std::vector<bool> held;
+  for (const auto& input : inputs)
   {
-    held.emplace_back(KeyframeName(keys[i], in.Taus[keys[i]]), inputs[i]->GetNumberOfElements(vtkDataObject::POINT) > 0);
+    held.push_back(input->GetNumberOfElements(vtkDataObject::POINT) > 0);
   }
-  const std::string split = imorph::SplitPosesProblem(held);
-  if (!split.empty())
-  {
-    vtkErrorMacro(<< split);
-    return 1;
-  }
-  if (imorph::OnSeveralRanks() &&
-    std::all_of(inputs.begin(), inputs.end(),
-      [](const vtkSmartPointer<vtkDataObject>& d) { return d->GetNumberOfElements(vtkDataObject::POINT) == 0; }))
+  const bool split = imorph::AnySplit(held);
+  if (!split && imorph::OnSeveralRanks() && std::find(held.begin(), held.end(), true) == held.end())
   {
     output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), time);
     return 1;
   }
+  std::vector<imorph::WholePose> wholes;
+  std::vector<vtkSmartPointer<vtkDataObject>> poses = inputs;
   try
   {
+    if (split)
+    {
+      for (size_t i = 0; i < inputs.size(); ++i)
+      {
+        auto* piece = vtkPolyData::SafeDownCast(inputs[i]);
+        if (!piece)
+        {
+          throw imorph::InputError("the keyframes are split over the ranks as blocks; only polydata pieces are gathered");
+        }
+        wholes.push_back(imorph::GatherPose(piece, KeyframeName(keys[i], in.Taus[keys[i]])));
+        poses[i] = wholes.back().Whole;
+      }
+    }
     if (wanted == 1)
     {
       imorph::WriteKeyframes(inputs[0], output);
@@ -378,8 +386,8 @@ int vtkIsometricTemporalInterpolator::Execute(vtkInformation*,
       ask.Smooth = keys.size() > 2;
       if (ask.Smooth)
       {
-        ask.Before = at > 0 ? inputs[at - 1].Get() : nullptr;
-        ask.After = at + 2 < inputs.size() ? inputs[at + 2].Get() : nullptr;
+        ask.Before = at > 0 ? poses[at - 1].Get() : nullptr;
+        ask.After = at + 2 < poses.size() ? poses[at + 2].Get() : nullptr;
         ask.BeforeName = at > 0 ? KeyframeName(plan.Segment - 1, in.Taus[plan.Segment - 1]) : "";
         ask.AfterName = ask.After ? KeyframeName(plan.Segment + 2, in.Taus[plan.Segment + 2]) : "";
         const std::vector<double>& tau = in.Taus;
@@ -395,7 +403,13 @@ int vtkIsometricTemporalInterpolator::Execute(vtkInformation*,
         this->UpdateProgress(v);
         return !this->GetAbortExecute();
       };
-      const imorph::MorphReport report = imorph::MorphDataObjects(inputs[at], inputs[at + 1], ask, output);
+      vtkNew<vtkPolyData> whole;
+      const imorph::MorphReport report =
+        imorph::MorphDataObjects(poses[at], poses[at + 1], ask, split ? whole.Get() : output);
+      if (split)
+      {
+        imorph::ScatterFrame(whole, vtkPolyData::SafeDownCast(inputs[at]), wholes[at], vtkPolyData::SafeDownCast(output));
+      }
       in.Setups += report.Setups;
       warnings = report.Warnings;
     }

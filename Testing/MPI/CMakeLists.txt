@@ -1,6 +1,6 @@
 # The filters under MPI (pvbatch on 2 and 3 ranks), each run compared with
 # the serial output the same tests save first.
-set(mpi_tests MPI.SerialReference MPI.EmptyPieces2 MPI.EmptyPieces3 MPI.SplitPosesRefused)
+set(mpi_tests MPI.SerialReference MPI.EmptyPieces2 MPI.EmptyPieces3 MPI.SplitPoses)
 find_program(ISOMETRICMORPH_MPIEXEC NAMES mpiexec mpirun)
 if (NOT TARGET ParaView::pvbatch OR NOT TARGET ParaView::pvpython OR NOT ISOMETRICMORPH_MPIEXEC)
   foreach (test IN LISTS mpi_tests)
@@ -24,11 +24,12 @@ foreach (ranks IN ITEMS 2 3)
   set_tests_properties(MPI.EmptyPieces${ranks} PROPERTIES FIXTURES_REQUIRED mpi_reference RUN_SERIAL ON TIMEOUT 300)
 endforeach ()
 
-# Poses split over the ranks (partitioned .pvtp): refused on every rank
-# with a clear error, empty output, and no rank left waiting (the timeout).
-isometricmorph_add_checked_test(NAME MPI.SplitPosesRefused
-  EXPECT "is split over 2 ranks; the morph needs each pose whole.*split poses refused, outputs empty"
+# Poses split over the ranks (partitioned .pvtp): without global ids refused
+# on every rank (no rank left waiting: the timeout); with them gathered and
+# equal to the serial output.
+isometricmorph_add_checked_test(NAME MPI.SplitPoses
+  EXPECT "without GlobalPointIds.*split poses without global ids refused; with them [0-9]+ frames match the serial output"
   COMMAND "${ISOMETRICMORPH_MPIEXEC}" --allow-run-as-root --oversubscribe -n 2
           "$<TARGET_FILE:ParaView::pvbatch>" "${CMAKE_CURRENT_SOURCE_DIR}/TestSplitPoses.py"
           "${ISOMETRICMORPH_PLUGIN_PATH}" "${reference}")
-set_tests_properties(MPI.SplitPosesRefused PROPERTIES FIXTURES_REQUIRED mpi_reference RUN_SERIAL ON TIMEOUT 120)
+set_tests_properties(MPI.SplitPoses PROPERTIES FIXTURES_REQUIRED mpi_reference RUN_SERIAL ON TIMEOUT 180)

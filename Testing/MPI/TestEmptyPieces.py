@@ -10,7 +10,7 @@ import sys
 import numpy
 from paraview import servermanager
 from paraview.simple import *
-from paraview.vtk.util.numpy_support import vtk_to_numpy
+from paraview.vtk.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 
 plugin, data, folder, mode = sys.argv[1:5]
 LoadPlugin(plugin, remote=True, ns=globals())
@@ -37,22 +37,57 @@ for name, (proxy, time) in sorted(frames.items()):
         print("FAILED: %s differs from the serial output" % name)
         failures += 1
 if mode == "serial":
-    # Each pose also as a partitioned .pvtp of two pieces (its triangles on
-    # either side of a plane, inline binary data) for the split-poses test:
-    # the XML partitioned reader gives each rank a piece.
-    for frame in (1, 10, 20):
+    # Each pose also as a partitioned .pvtp of two pieces for the split-poses
+    # test (the XML partitioned reader gives each rank a piece): each piece
+    # holds half of the triangles and their points, once without global ids,
+    # once with those Generate Global Ids gives. Inline binary data.
+    from vtkmodules.vtkCommonCore import vtkPoints
+    from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+
+    for frame, ids in ((f, i) for f in (1, 10, 20) for i in ("", "-ids")):
         pose = PLYReader(FileNames=[data + "/horse-gallop-%04d.ply" % frame])
+        whole = servermanager.Fetch(GenerateGlobalIds(Input=pose) if ids else pose)
+        n = whole.GetNumberOfCells()
+        triangles = vtk_to_numpy(whole.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+        unused = numpy.setdiff1d(numpy.arange(whole.GetNumberOfPoints()), triangles)
         pieces = []
-        for piece in (0, 1):
-            cut = Clip(Input=pose, ClipType="Plane", Crinkleclip=1, Invert=piece)
-            cut.ClipType.Normal = [0.0, 0.0, 1.0]
-            half = ExtractSurface(Input=cut)
-            name = "horse-%d-piece%d.vtp" % (frame, piece)
-            SaveData(os.path.join(folder, name), proxy=half, DataMode="Binary")
+        for piece, (begin, end) in enumerate(((0, n // 2), (n // 2, n))):
+            # The piece's own points (the first piece also those on no
+            # triangle), in reverse order, so that gathering must map them.
+            mine = numpy.union1d(triangles[begin:end], unused if piece == 0 else [])[::-1].astype(numpy.int64)
+            local = numpy.full(whole.GetNumberOfPoints(), -1, dtype=numpy.int64)
+            local[mine] = numpy.arange(len(mine))
+            half = vtkPolyData()
+            half.SetPoints(vtkPoints())
+            half.GetPoints().SetData(numpy_to_vtk(vtk_to_numpy(whole.GetPoints().GetData())[mine].copy(), deep=1))
+            for k in range(whole.GetPointData().GetNumberOfArrays()):
+                a = whole.GetPointData().GetArray(k)
+                rows = numpy_to_vtk(vtk_to_numpy(a)[mine].copy(), deep=1, array_type=a.GetDataType())
+                rows.SetName(a.GetName())
+                half.GetPointData().AddArray(rows)
+            polys = vtkCellArray()
+            for tri in local[triangles[begin:end]]:
+                polys.InsertNextCell(3, [int(i) for i in tri])
+            half.SetPolys(polys)
+            for k in range(whole.GetCellData().GetNumberOfArrays()):
+                a = whole.GetCellData().GetArray(k)
+                rows = numpy_to_vtk(vtk_to_numpy(a)[begin:end].copy(), deep=1, array_type=a.GetDataType())
+                rows.SetName(a.GetName())
+                half.GetCellData().AddArray(rows)
+            name = "horse-%d%s-piece%d.vtp" % (frame, ids, piece)
+            writer = vtkXMLPolyDataWriter()
+            writer.SetDataModeToBinary()
+            writer.SetInputData(half)
+            writer.SetFileName(os.path.join(folder, name))
+            writer.Write()
             pieces.append('    <Piece Source="%s"/>' % name)
-        with open(os.path.join(folder, "horse-%d.pvtp" % frame), "w") as pvtp:
+        with open(os.path.join(folder, "horse-%d%s.pvtp" % (frame, ids)), "w") as pvtp:
+            arrays = ('    <PPointData GlobalIds="GlobalPointIds"><PDataArray type="Int64" Name="GlobalPointIds"/>'
+                      '</PPointData>\n    <PCellData GlobalIds="GlobalCellIds"><PDataArray type="Int64" '
+                      'Name="GlobalCellIds"/></PCellData>\n') if ids else ""
             pvtp.write('<?xml version="1.0"?>\n<VTKFile type="PPolyData" version="0.1">\n'
-                       '  <PPolyData GhostLevel="0">\n    <PPoints><PDataArray type="Float32" '
+                       '  <PPolyData GhostLevel="0">\n' + arrays + '    <PPoints><PDataArray type="Float32" '
                        'NumberOfComponents="3"/></PPoints>\n' + "\n".join(pieces) +
                        '\n  </PPolyData>\n</VTKFile>\n')
     print("saved %d serial frames" % len(frames))

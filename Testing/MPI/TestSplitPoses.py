@@ -1,31 +1,54 @@
-# Poses split over the ranks (partitioned .pvtp files, a piece per rank)
-# cannot be morphed yet: every rank must refuse with a clear error, the
-# output must be empty, and no rank may hang waiting for another.
+# Poses split over the ranks (partitioned .pvtp files, a piece per rank,
+# pieces sharing the cells along their cut). With the global ids of Generate
+# Global Ids they are gathered whole: every output point equals the serial
+# output's point of the same global id, bit for bit, for the two-input
+# filter and every time step of the temporal one. Without global ids every
+# rank refuses them with a clear error and an empty output, and none hangs.
 # (RedistributeDataSet, the usual way to split, itself fails on an
 # up-to-date Debian 12: its pieces travel as XML with appended data, which
 # this expat cannot read back.)
-#   mpiexec -n N pvbatch TestSplitPoses.py <plugin> <folder of the .pvtp files>
+#   mpiexec -n N pvbatch TestSplitPoses.py <plugin> <folder of the serial test's files>
+import os
 import sys
 
+import numpy
 from paraview import servermanager
 from paraview.simple import *
+from paraview.vtk.util.numpy_support import vtk_to_numpy
 
 plugin, folder = sys.argv[1:3]
 LoadPlugin(plugin, remote=True, ns=globals())
 
-a = XMLPartitionedPolydataReader(FileName=[folder + "/horse-1.pvtp"])
-b = XMLPartitionedPolydataReader(FileName=[folder + "/horse-20.pvtp"])
-pair = IsometricMorph(Input=a, Target=b)
-series = XMLPartitionedPolydataReader(FileName=[folder + "/horse-%d.pvtp" % k for k in (1, 10, 20)])
-play = IsometricTemporalInterpolator(Input=series)
 
-empty = True
-for proxy, time in ((pair, 0.5), (play, 0.5), (play, 1.5)):
+def read(frames, ids):
+    return XMLPartitionedPolydataReader(FileName=[folder + "/horse-%d%s.pvtp" % (k, ids) for k in frames])
+
+
+failures = []
+# Without global ids: refused.
+pair = IsometricMorph(Input=read([1], ""), Target=read([20], ""))
+play = IsometricTemporalInterpolator(Input=read([1, 10, 20], ""), ResampleFactor=2)
+for proxy, time in ((pair, 0.5), (play, 0.5)):
     proxy.UpdatePipeline(time)
-    n = servermanager.Fetch(proxy).GetNumberOfPoints()
-    if n:
-        print("FAILED: %s at time %g gave %d points" % (proxy.GetXMLName(), time, n))
-        empty = False
-if not empty:
+    if servermanager.Fetch(proxy).GetNumberOfPoints():
+        failures.append("%s without global ids gave points" % proxy.GetXMLName())
+
+# With global ids: gathered, equal to the serial output.
+pair = IsometricMorph(Input=read([1], "-ids"), Target=read([20], "-ids"))
+play = IsometricTemporalInterpolator(Input=read([1, 10, 20], "-ids"), ResampleFactor=2)
+frames = {"pair-0.5": (pair, 0.5)}
+for time in play.TimestepValues:
+    frames["series-%g" % time] = (play, time)
+for name, (proxy, time) in sorted(frames.items()):
+    proxy.UpdatePipeline(time)
+    data = servermanager.Fetch(proxy)
+    points = vtk_to_numpy(data.GetPoints().GetData())
+    ids = vtk_to_numpy(data.GetPointData().GetArray("GlobalPointIds"))
+    serial = numpy.load(os.path.join(folder, name + ".npy"))
+    if len(numpy.unique(ids)) != len(serial) or not numpy.array_equal(points, serial[ids]):
+        failures.append("%s differs from the serial output" % name)
+for f in failures:
+    print("FAILED:", f)
+if failures:
     sys.exit(1)
-print("split poses refused, outputs empty")
+print("split poses without global ids refused; with them %d frames match the serial output" % len(frames))
