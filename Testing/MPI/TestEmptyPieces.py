@@ -21,7 +21,9 @@ pair = IsometricMorph(Input=a, Target=b)
 series = PLYReader(FileNames=[data + "/horse-gallop-%04d.ply" % k for k in (1, 10, 20)])
 play = IsometricTemporalInterpolator(Input=series, ResampleFactor=2)
 
-frames = {"pair-0.5": (pair, 0.5)}
+walk = IsometricMorph(Input=XMLPolyDataReader(FileName=[data + "/skeleton-walk-0000.vtp"]),
+                      Target=XMLPolyDataReader(FileName=[data + "/skeleton-walk-0240.vtp"]))
+frames = {"pair-0.5": (pair, 0.5), "walk-0.5": (walk, 0.5)}
 for time in play.TimestepValues:
     frames["series-%g" % time] = (play, time)
 
@@ -90,6 +92,46 @@ if mode == "serial":
                        '  <PPolyData GhostLevel="0">\n' + arrays + '    <PPoints><PDataArray type="Float32" '
                        'NumberOfComponents="3"/></PPoints>\n' + "\n".join(pieces) +
                        '\n  </PPolyData>\n</VTKFile>\n')
+    # The walk skeleton split the same way: half of its bones per piece. Its
+    # global ids are the joints' numbers: Generate Global Ids would merge the
+    # end sites that sit on their joints (zero-length bones) into one point.
+    for frame in (0, 240):
+        whole = servermanager.Fetch(XMLPolyDataReader(FileName=[data + "/skeleton-walk-%04d.vtp" % frame]))
+        for attributes, count, name in ((whole.GetPointData(), whole.GetNumberOfPoints(), "GlobalPointIds"),
+                                        (whole.GetCellData(), whole.GetNumberOfCells(), "GlobalCellIds")):
+            numbers = numpy_to_vtk(numpy.arange(count, dtype=numpy.int64), deep=1, array_type=12)  # VTK_ID_TYPE
+            numbers.SetName(name)
+            attributes.SetGlobalIds(numbers)
+        n = whole.GetNumberOfCells()
+        pieces = []
+        for piece, (begin, end) in enumerate(((0, n // 2), (n // 2, n))):
+            half = vtkPolyData()
+            half.SetPoints(whole.GetPoints())
+            half.GetPointData().ShallowCopy(whole.GetPointData())
+            lines = vtkCellArray()
+            for c in range(begin, end):
+                lines.InsertNextCell(whole.GetCell(c).GetPointIds())
+            half.SetLines(lines)
+            for k in range(whole.GetCellData().GetNumberOfArrays()):
+                a = whole.GetCellData().GetArray(k)
+                rows = numpy_to_vtk(vtk_to_numpy(a)[begin:end].copy(), deep=1, array_type=a.GetDataType())
+                rows.SetName(a.GetName())
+                half.GetCellData().AddArray(rows)
+            name = "walk-%d-piece%d.vtp" % (frame, piece)
+            writer = vtkXMLPolyDataWriter()
+            writer.SetDataModeToBinary()
+            writer.SetInputData(half)
+            writer.SetFileName(os.path.join(folder, name))
+            writer.Write()
+            pieces.append('    <Piece Source="%s"/>' % name)
+        kind = "Float32" if whole.GetPoints().GetData().GetDataTypeAsString() == "float" else "Float64"
+        with open(os.path.join(folder, "walk-%d.pvtp" % frame), "w") as pvtp:
+            pvtp.write('<?xml version="1.0"?>\n<VTKFile type="PPolyData" version="0.1">\n'
+                       '  <PPolyData GhostLevel="0">\n    <PPointData GlobalIds="GlobalPointIds"><PDataArray '
+                       'type="Int64" Name="GlobalPointIds"/></PPointData>\n    <PCellData GlobalIds="GlobalCellIds">'
+                       '<PDataArray type="Int64" Name="GlobalCellIds"/></PCellData>\n    <PPoints><PDataArray '
+                       'type="%s" NumberOfComponents="3"/></PPoints>\n' % kind +
+                       "\n".join(pieces) + '\n  </PPolyData>\n</VTKFile>\n')
     print("saved %d serial frames" % len(frames))
 elif failures == 0:
     print("%d frames match the serial output" % len(frames))

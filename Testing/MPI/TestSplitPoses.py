@@ -2,7 +2,8 @@
 # pieces sharing the cells along their cut). With the global ids of Generate
 # Global Ids they are gathered whole: every output point equals the serial
 # output's point of the same global id, bit for bit, for the two-input
-# filter and every time step of the temporal one. Without global ids every
+# filter on the horse and on the walk skeleton (whose bones stay exact) and
+# every time step of the temporal one. Without global ids every
 # rank refuses them with a clear error and an empty output, and none hangs.
 # (RedistributeDataSet, the usual way to split, itself fails on an
 # up-to-date Debian 12: its pieces travel as XML with appended data, which
@@ -36,7 +37,9 @@ for proxy, time in ((pair, 0.5), (play, 0.5)):
 # With global ids: gathered, equal to the serial output.
 pair = IsometricMorph(Input=read([1], "-ids"), Target=read([20], "-ids"))
 play = IsometricTemporalInterpolator(Input=read([1, 10, 20], "-ids"), ResampleFactor=2)
-frames = {"pair-0.5": (pair, 0.5)}
+walk = IsometricMorph(Input=XMLPartitionedPolydataReader(FileName=[folder + "/walk-0.pvtp"]),
+                      Target=XMLPartitionedPolydataReader(FileName=[folder + "/walk-240.pvtp"]))
+frames = {"pair-0.5": (pair, 0.5), "walk-0.5": (walk, 0.5)}
 for time in play.TimestepValues:
     frames["series-%g" % time] = (play, time)
 for name, (proxy, time) in sorted(frames.items()):
@@ -47,6 +50,11 @@ for name, (proxy, time) in sorted(frames.items()):
     serial = numpy.load(os.path.join(folder, name + ".npy"))
     if len(numpy.unique(ids)) != len(serial) or not numpy.array_equal(points, serial[ids]):
         failures.append("%s differs from the serial output" % name)
+    if name.startswith("walk"):
+        # Every bone keeps its interpolated length: the skeleton morph is exact.
+        worst = vtk_to_numpy(data.GetCellData().GetArray("EdgeLengthDeviation")).max()
+        if not worst < 1e-9:
+            failures.append("the split skeleton's bones deviate by %g" % worst)
 for f in failures:
     print("FAILED:", f)
 if failures:
