@@ -68,6 +68,14 @@
  * cloud, a volume mesh) is interpolated linearly, with one warning naming
  * the block. The output is of the source's type.
  *
+ * Parallel (MPI, vtkMultiProcessController's global controller): a rank
+ * whose pieces of both poses are empty outputs an empty piece without an
+ * error. Poses split over the ranks are gathered whole by GlobalPointIds
+ * (cells ordered by GlobalCellIds), morphed on every rank, and each rank
+ * gets its own piece back (its points in its order, its arrays, the morph's
+ * arrays); without global ids they are refused on every rank. Every rank
+ * then holds the whole mesh and its set-up.
+ *
  * Time: the filter reports TIME_STEPS (NumberOfTimeSteps values evenly spaced
  * on [0, 1]) and TIME_RANGE [0, 1], so ParaView's animation plays the morph.
  * The requested time (UPDATE_TIME_STEP) is the morph parameter t; without a

@@ -61,6 +61,9 @@
  * own size. Other keyframe times drop the cache; a keyframe whose points or
  * cells change (or any setting but the time ones) sets its segments up again.
  *
+ * Parallel: as vtkIsometricMorph (empty pieces, keyframes split over the
+ * ranks gathered by global id), with its cache on every rank.
+ *
  * The same methods and settings as vtkIsometricMorph; see there.
  *
  * @sa vtkIsometricMorph vtkTemporalInterpolator
