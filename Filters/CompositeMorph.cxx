@@ -136,6 +136,19 @@ void ForEachLeaf(vtkDataObjectTree* tree, Visit&& visit)
 }
 }
 
+std::string NewWarnings(const std::vector<std::string>& warnings, std::set<std::string>& given)
+{
+  std::string fresh;
+  for (const std::string& w : warnings)
+  {
+    if (given.insert(w).second)
+    {
+      fresh += (fresh.empty() ? "" : "; ") + w;
+    }
+  }
+  return fresh;
+}
+
 bool IsPoseData(vtkDataObject* pose)
 {
   return vtkPolyData::SafeDownCast(pose) || vtkDataObjectTree::SafeDownCast(pose);

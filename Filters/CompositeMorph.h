@@ -11,6 +11,7 @@
 #include "PolyDataMorph.h"
 
 #include <functional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -66,6 +67,10 @@ MorphReport MorphDataObjects(vtkDataObject* source, vtkDataObject* target, const
 /// `output` is the keyframe `pose` as the output at its own time: its points
 /// and arrays exactly, with zero deviations so that colouring stays on.
 void WriteKeyframes(vtkDataObject* pose, vtkDataObject* output);
+
+/// The warnings not in `given` yet, joined into one message ("" if none);
+/// they are added to `given`, so that each is said once.
+std::string NewWarnings(const std::vector<std::string>& warnings, std::set<std::string>& given);
 
 /// Whether a pose is what the filters take: polydata or a tree of blocks.
 bool IsPoseData(vtkDataObject* pose);

@@ -367,8 +367,13 @@ MorphCells PoseCells(vtkPolyData* source, vtkPolyData* target, const PoseNames& 
   return cells;
 }
 
-void AddFieldValue(vtkPolyData* data, const char* name, double value)
+void AddFieldValue(vtkDataObject* data, const char* name, double value)
 {
+  if (!data->GetFieldData())
+  {
+    vtkNew<vtkFieldData> fd;
+    data->SetFieldData(fd);
+  }
   vtkNew<vtkDoubleArray> a;
   a->SetName(name);
   a->InsertNextValue(value);
@@ -433,7 +438,6 @@ bool PolyDataMorph::Prepare(vtkPolyData* source, vtkPolyData* target, const Morp
   this->SourceStamps.clear();
   this->TargetStamps.clear();
   this->Morph.Setup(PosePoints(source), PosePoints(target), PoseCells(source, target, names), options, progress);
-  ++this->Setups;
   static std::atomic<long long> serials{ 0 };
   this->Serial = ++serials;
   const PoseNames roles{ names.SourceRole.empty() ? names.Source : names.SourceRole,

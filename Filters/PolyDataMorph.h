@@ -78,12 +78,9 @@ public:
   /// source instead, as one sentence ("" when there are none).
   const std::string& ArrayWarning() const { return this->Warning; }
 
-  bool IsReady() const { return this->Ready; }
   const IsometricMorphCore& Core() const { return this->Morph; }
   IsometricMorphCore& Core() { return this->Morph; }
 
-  /// The setups run so far (each one is the whole per-pair cost).
-  int NumberOfSetups() const { return this->Setups; }
   /// Unique among all setups of all morphs: says whether this is still the
   /// set-up something computed from.
   long long SetupSerial() const { return this->Serial; }
@@ -101,7 +98,6 @@ private:
   // The morph is logically const once set up; a frame reuses its storage.
   mutable IsometricMorphCore Morph;
   bool Ready = false;
-  int Setups = 0;
   long long Serial = 0;
   MorphOptions Options;
   std::vector<Stamp> SourceStamps, TargetStamps;
@@ -127,8 +123,8 @@ std::string UnpairedArrays(vtkDataSet* source, vtkDataSet* target, const PoseNam
 /// arrays, t clamped to [0, 1]): what a block that cannot be morphed gets.
 void BlendPointSets(vtkPointSet* source, vtkPointSet* target, double t, vtkPointSet* output);
 
-/// Appends a one-value double array to field data.
-void AddFieldValue(vtkPolyData* data, const char* name, double value);
+/// Appends a one-value double array to the field data (made if there is none).
+void AddFieldValue(vtkDataObject* data, const char* name, double value);
 }
 
 #endif

@@ -5,22 +5,16 @@
 #include "MorphSettings.h"
 #include "ParallelPieces.h"
 
-#include "vtkCellArray.h"
-#include "vtkCellData.h"
-#include "vtkDoubleArray.h"
-#include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
-#include "vtkPointData.h"
-#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
-#include <cmath>
 #include <sstream>
 #include <vector>
 
@@ -248,17 +242,10 @@ int vtkIsometricMorph::RequestData(vtkInformation* vtkNotUsed(request),
     {
       report = imorph::MorphDataObjects(source, target, ask, output);
     }
-    std::ostringstream fresh;
-    for (const std::string& w : report.Warnings)
+    const std::string fresh = imorph::NewWarnings(report.Warnings, in.Warned);
+    if (!fresh.empty())
     {
-      if (in.Warned.insert(w).second)
-      {
-        fresh << (fresh.tellp() > 0 ? "; " : "") << w;
-      }
-    }
-    if (fresh.tellp() > 0)
-    {
-      vtkWarningMacro(<< fresh.str());
+      vtkWarningMacro(<< fresh);
     }
     output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), ask.T);
   }

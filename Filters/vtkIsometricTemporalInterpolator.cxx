@@ -5,16 +5,9 @@
 #include "MorphSettings.h"
 #include "ParallelPieces.h"
 
-#include "vtkCellData.h"
-#include "vtkDataObjectTree.h"
-#include "vtkDataObjectTreeIterator.h"
-#include "vtkDoubleArray.h"
-#include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
-#include "vtkPointData.h"
-#include "vtkPointSet.h"
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
@@ -436,35 +429,13 @@ int vtkIsometricTemporalInterpolator::Execute(vtkInformation*,
   const int segment = plan.Keyframe >= 0 ? std::min(plan.Keyframe, static_cast<int>(in.Taus.size()) - 2) : plan.Segment;
   const double local =
     plan.Keyframe >= 0 ? (segment >= 0 && plan.Keyframe > segment ? 1.0 : 0.0) : plan.Local;
-  auto stamp = [&](vtkDataObject* d) {
-    vtkNew<vtkDoubleArray> s, l;
-    s->SetName("Segment");
-    s->InsertNextValue(std::max(segment, 0));
-    l->SetName("MorphTime");
-    l->InsertNextValue(local);
-    vtkFieldData* fd = d->GetFieldData();
-    if (!fd)
-    {
-      vtkNew<vtkFieldData> made;
-      d->SetFieldData(made);
-      fd = made;
-    }
-    fd->AddArray(s);
-    fd->AddArray(l);
-  };
-  stamp(output);
+  imorph::AddFieldValue(output, "Segment", std::max(segment, 0));
+  imorph::AddFieldValue(output, "MorphTime", local);
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), time);
-  std::ostringstream fresh;
-  for (const std::string& w : warnings)
+  const std::string fresh = imorph::NewWarnings(warnings, in.Warned);
+  if (!fresh.empty())
   {
-    if (in.Warned.insert(w).second)
-    {
-      fresh << (fresh.tellp() > 0 ? "; " : "") << w;
-    }
-  }
-  if (fresh.tellp() > 0)
-  {
-    vtkWarningMacro(<< fresh.str());
+    vtkWarningMacro(<< fresh);
   }
   return 1;
 }
