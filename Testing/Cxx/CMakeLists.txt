@@ -20,7 +20,8 @@ endforeach ()
 # The filter fuzzer: random poses, hazards and settings through the pipeline.
 add_executable(FuzzFilter FuzzFilter.cxx)
 target_link_libraries(FuzzFilter PRIVATE
-  IsometricMorph::IsometricMorphFilters IsometricMorphCore VTK::IOPLY VTK::CommonExecutionModel VTK::CommonDataModel)
+  IsometricMorph::IsometricMorphFilters IsometricMorphCore VTK::IOPLY VTK::IOXML VTK::CommonTransforms VTK::FiltersGeneral
+  VTK::CommonExecutionModel VTK::CommonDataModel)
 target_include_directories(FuzzFilter PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Core")
 target_compile_definitions(FuzzFilter PRIVATE ISOMETRICMORPH_DATA_DIR="${ISOMETRICMORPH_DATA_DIR}")
 vtk_module_autoinit(TARGETS FuzzFilter MODULES VTK::IOPLY)

@@ -16,7 +16,6 @@
 #include "vtkCompositeDataSet.h"
 #include "vtkInformation.h"
 #include "vtkMultiBlockDataSet.h"
-#include "vtkXMLPolyDataReader.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkIntArray.h"
@@ -26,28 +25,12 @@
 #include "vtkPartitionedDataSetCollection.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
-#include "vtkTransform.h"
-#include "vtkTransformPolyDataFilter.h"
 
 #include <array>
 #include <vector>
 
 namespace
 {
-vtkSmartPointer<vtkPolyData> Moved(vtkPolyData* pose, const std::array<double, 3>& shift, double angle,
-  const std::array<double, 3>& axis)
-{
-  vtkNew<vtkTransform> motion;
-  motion->Translate(shift.data());
-  motion->RotateWXYZ(angle, axis.data());
-  vtkNew<vtkTransformPolyDataFilter> move;
-  move->SetTransform(motion);
-  move->SetInputData(pose);
-  move->Update();
-  vtkSmartPointer<vtkPolyData> moved = move->GetOutput();
-  return moved;
-}
-
 vtkSmartPointer<vtkPolyData> Frame(vtkIsometricMorph* morph, double t)
 {
   morph->UpdateTimeStep(t);
@@ -103,8 +86,8 @@ int main()
 
   // The target far away: the Transform, and a larger one about a skew axis.
   const std::vector<std::pair<std::string, vtkSmartPointer<vtkPolyData>>> placed = {
-    { "translated and turned 60 degrees about z", Moved(target, { 1.0, 0.3, 0.0 }, 60.0, { 0, 0, 1 }) },
-    { "turned 170 degrees about a skew axis", Moved(target, { 5.0, -3.0, 2.0 }, 170.0, { 1, 1, 0.3 }) },
+    { "translated and turned 60 degrees about z", RigidlyMoved(target, { 1.0, 0.3, 0.0 }, 60.0, { 0, 0, 1 }) },
+    { "turned 170 degrees about a skew axis", RigidlyMoved(target, { 5.0, -3.0, 2.0 }, 170.0, { 1, 1, 0.3 }) },
   };
   for (const auto& [name, moved] : placed)
   {
@@ -135,7 +118,7 @@ int main()
     points->DeepCopy(source->GetPoints());
     exact->SetPoints(points);
   }
-  vtkSmartPointer<vtkPolyData> copy = Moved(exact, { 2.0, -1.0, 0.5 }, 135.0, { 0.2, 1, 0.4 });
+  vtkSmartPointer<vtkPolyData> copy = RigidlyMoved(exact, { 2.0, -1.0, 0.5 }, 135.0, { 0.2, 1, 0.4 });
   {
     vtkNew<vtkIsometricMorph> morph;
     morph->SetInputData(0, exact);
@@ -291,34 +274,16 @@ int main()
     "the inputs are untouched");
   // Multiblock: a mesh, a skeleton and a point cloud in each pose.
   {
-    auto skeleton = [](const char* file) {
-      vtkNew<vtkXMLPolyDataReader> reader;
-      reader->SetFileName((std::string(ISOMETRICMORPH_DATA_DIR) + "/" + file).c_str());
-      reader->Update();
-      vtkSmartPointer<vtkPolyData> pd = reader->GetOutput();
-      return pd;
-    };
-    auto cloud = [](vtkPolyData* pose) {
-      auto c = vtkSmartPointer<vtkPolyData>::New();
-      c->SetPoints(pose->GetPoints());
-      vtkNew<vtkCellArray> verts;
-      for (vtkIdType i = 0; i < pose->GetNumberOfPoints(); ++i)
-      {
-        verts->InsertNextCell(1, &i);
-      }
-      c->SetVerts(verts);
-      return c;
-    };
-    vtkSmartPointer<vtkPolyData> walk0 = skeleton("skeleton-walk-0000.vtp");
-    vtkSmartPointer<vtkPolyData> walk1 = skeleton("skeleton-walk-0240.vtp");
+    vtkSmartPointer<vtkPolyData> walk0 = ReadSkeleton("skeleton-walk-0000.vtp");
+    vtkSmartPointer<vtkPolyData> walk1 = ReadSkeleton("skeleton-walk-0240.vtp");
     vtkNew<vtkMultiBlockDataSet> from, to;
     from->SetBlock(0, source);
     from->SetBlock(1, walk0);
-    from->SetBlock(2, cloud(source));
+    from->SetBlock(2, PointCloudOf(source));
     from->GetMetaData(2u)->Set(vtkCompositeDataSet::NAME(), "markers");
     to->SetBlock(0, target);
     to->SetBlock(1, walk1);
-    to->SetBlock(2, cloud(target));
+    to->SetBlock(2, PointCloudOf(target));
     vtkNew<vtkIsometricMorph> blocks;
     vtkNew<ErrorCapture> warnings;
     blocks->AddObserver(vtkCommand::WarningEvent, warnings);
@@ -342,19 +307,8 @@ int main()
       single->SetTargetData(walk1);
       test::Check(SamePointsBitwise(vtkPolyData::SafeDownCast(out->GetBlock(1)), Frame(single, t)),
         "the skeleton block is the skeleton morph at t = " + test::Num(t));
-      auto* markers = vtkPolyData::SafeDownCast(out->GetBlock(2));
-      double worst = markers ? 0.0 : 1.0;
-      for (vtkIdType i = 0; markers && i < markers->GetNumberOfPoints(); ++i)
-      {
-        double p[3], a[3], b[3];
-        markers->GetPoint(i, p);
-        source->GetPoint(i, a);
-        target->GetPoint(i, b);
-        for (int c = 0; c < 3; ++c)
-        {
-          worst = std::max(worst, std::abs(p[c] - ((1 - t) * a[c] + t * b[c])));
-        }
-      }
+      const double worst =
+        MaxDistanceFromBlend(vtkPolyData::SafeDownCast(out->GetBlock(2)), source, target, t);
       test::CheckAtMost(worst, 1e-6, "the point cloud is blended linearly at t = " + test::Num(t));
     }
     test::Check(warnings->Count == 1 && warnings->Message.find("'markers'") != std::string::npos,

@@ -13,22 +13,12 @@
 #include "vtkMath.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
-#include "vtkXMLPolyDataReader.h"
 
 #include <cmath>
 #include <vector>
 
 namespace
 {
-vtkSmartPointer<vtkPolyData> ReadSkeleton(const char* file)
-{
-  vtkNew<vtkXMLPolyDataReader> reader;
-  reader->SetFileName((std::string(ISOMETRICMORPH_DATA_DIR) + "/" + file).c_str());
-  reader->Update();
-  vtkSmartPointer<vtkPolyData> pd = reader->GetOutput();
-  return pd;
-}
-
 double Distance(vtkPolyData* pd, vtkIdType i, vtkIdType j)
 {
   double p[3], q[3];

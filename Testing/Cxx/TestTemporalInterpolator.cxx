@@ -11,7 +11,6 @@
 #include "vtkIsometricMorph.h"
 #include "vtkIsometricTemporalInterpolator.h"
 
-#include "vtkCellArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkInformation.h"
 #include "vtkIntArray.h"
@@ -22,9 +21,6 @@
 #include "vtkPoints.h"
 #include "vtkPolyDataAlgorithm.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
-#include "vtkTransform.h"
-#include "vtkTransformPolyDataFilter.h"
-#include "vtkXMLPolyDataReader.h"
 
 #include <map>
 #include <vector>
@@ -91,17 +87,10 @@ protected:
 using PolyKeyframes = Keyframes<vtkPolyDataAlgorithm, vtkPolyData>;
 using BlockKeyframes = Keyframes<vtkMultiBlockDataSetAlgorithm, vtkMultiBlockDataSet>;
 
+// A far, turned copy of a pose.
 vtkSmartPointer<vtkPolyData> Moved(vtkPolyData* pose)
 {
-  vtkNew<vtkTransform> motion;
-  motion->Translate(0.8, -0.4, 0.2);
-  motion->RotateWXYZ(75.0, 0.3, 1.0, 0.2);
-  vtkNew<vtkTransformPolyDataFilter> move;
-  move->SetTransform(motion);
-  move->SetInputData(pose);
-  move->Update();
-  vtkSmartPointer<vtkPolyData> moved = move->GetOutput();
-  return moved;
+  return RigidlyMoved(pose, { 0.8, -0.4, 0.2 }, 75.0, { 0.3, 1.0, 0.2 });
 }
 
 std::vector<double> TimeSteps(vtkAlgorithm* filter)
@@ -169,14 +158,6 @@ double FieldValue(vtkDataObject* d, const char* name)
   return a ? a->GetTuple1(0) : std::nan("");
 }
 
-vtkSmartPointer<vtkPolyData> ReadSkeleton(const char* file)
-{
-  vtkNew<vtkXMLPolyDataReader> reader;
-  reader->SetFileName((std::string(ISOMETRICMORPH_DATA_DIR) + "/" + file).c_str());
-  reader->Update();
-  vtkSmartPointer<vtkPolyData> pd = reader->GetOutput();
-  return pd;
-}
 }
 
 int main()
@@ -397,24 +378,13 @@ int main()
   // Multiblock: a mesh, a skeleton and a point cloud.
   vtkSmartPointer<vtkPolyData> walk0 = ReadSkeleton("skeleton-walk-0000.vtp");
   vtkSmartPointer<vtkPolyData> walk1 = ReadSkeleton("skeleton-walk-0240.vtp");
-  auto cloud = [](vtkPolyData* pose) {
-    auto c = vtkSmartPointer<vtkPolyData>::New();
-    c->SetPoints(pose->GetPoints());
-    vtkNew<vtkCellArray> verts;
-    for (vtkIdType i = 0; i < pose->GetNumberOfPoints(); ++i)
-    {
-      verts->InsertNextCell(1, &i);
-    }
-    c->SetVerts(verts);
-    return c;
-  };
   vtkNew<BlockKeyframes> scene;
   for (int k = 0; k < 2; ++k)
   {
     auto blocks = vtkSmartPointer<vtkMultiBlockDataSet>::New();
     blocks->SetBlock(0, keys[k]);
     blocks->SetBlock(1, k == 0 ? walk0 : walk1);
-    blocks->SetBlock(2, cloud(keys[k]));
+    blocks->SetBlock(2, PointCloudOf(keys[k]));
     blocks->GetMetaData(2u)->Set(vtkCompositeDataSet::NAME(), "markers");
     scene->Frames[taus[k]] = blocks;
   }
@@ -439,19 +409,8 @@ int main()
       test::Check(SamePointsBitwise(vtkPolyData::SafeDownCast(out->GetBlock(1)), PairMorph(walk0, walk1, t)),
         "the skeleton block is the exact skeleton morph at time " + test::Num(time));
       auto* markers = vtkPolyData::SafeDownCast(out->GetBlock(2));
-      double worst = 0.0;
-      for (vtkIdType i = 0; markers && i < markers->GetNumberOfPoints(); ++i)
-      {
-        double p[3], a[3], b[3];
-        markers->GetPoint(i, p);
-        k0->GetPoint(i, a);
-        k1->GetPoint(i, b);
-        for (int c = 0; c < 3; ++c)
-        {
-          worst = std::max(worst, std::abs(p[c] - ((1 - t) * a[c] + t * b[c])));
-        }
-      }
       test::Check(markers != nullptr, "the point cloud block is there");
+      const double worst = MaxDistanceFromBlend(markers, k0, k1, t);
       test::CheckAtMost(worst, 1e-6, "the point cloud is blended linearly at time " + test::Num(time));
     }
     test::Check(warnings->Count == 1, "one warning over three frames, got " + std::to_string(warnings->Count));
