@@ -7,6 +7,8 @@ import sys
 from paraview import smtesting
 from paraview.simple import *
 
+from horse_view import horse_view
+
 smtesting.ProcessCommandLineArguments()
 LoadPlugin(sys.argv[1], remote=False, ns=globals())
 
@@ -14,31 +16,7 @@ source = PLYReader(FileNames=[smtesting.DataDir + "/horse-gallop-0001.ply"])
 target = PLYReader(FileNames=[smtesting.DataDir + "/horse-gallop-0020.ply"])
 morph = IsometricMorph(Input=source, Target=target)
 
-view = CreateRenderView()
-view.ViewSize = [400, 300]
-view.OrientationAxesVisibility = 0
-view.Background = [0.82, 0.85, 0.9]
-try:
-    view.UseColorPaletteForBackground = 0
-except AttributeError:
-    pass
-display = Show(morph, view)
-ColorBy(display, ("CELLS", "EdgeLengthDeviation"))
-lut = GetColorTransferFunction("EdgeLengthDeviation")
-lut.ApplyPreset("Reds", True)
-lut.InvertTransferFunction()
-lut.AutomaticRescaleRangeMode = "Never"
-# The range of the default method's own deviations, so that a change of them shows.
-lut.RescaleTransferFunction(0.0, 0.02)
-
-scene = GetAnimationScene()
-scene.UpdateAnimationUsingDataTimeSteps()
-scene.AnimationTime = 0.5
-view.CameraPosition = [4.2, 0.9, -0.3]
-view.CameraFocalPoint = [0.0, 0.7, -0.3]
-view.CameraViewUp = [0.0, 1.0, 0.0]
-view.CameraViewAngle = 30.0
-Render(view)
+view = horse_view(morph, 0.5)
 
 if view.ViewTime != 0.5:
     print("FAILED: the view shows time %g, not 0.5" % view.ViewTime)

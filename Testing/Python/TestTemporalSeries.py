@@ -10,6 +10,8 @@ import sys
 
 from paraview import servermanager, smtesting
 from paraview.simple import *
+
+from horse_view import horse_view
 from paraview.vtk.util.numpy_support import vtk_to_numpy
 
 smtesting.ProcessCommandLineArguments()
@@ -73,29 +75,7 @@ pair = IsometricMorph(Input=keyframes[1], Target=keyframes[2])
 expect((points(fetch(interp, 1.5)) == points(fetch(pair, 0.5))).all(),
        "time 1.5 is IsometricMorph of keyframes 1 and 2 at 0.5, bit for bit")
 
-view = CreateRenderView()
-view.ViewSize = [400, 300]
-view.OrientationAxesVisibility = 0
-view.Background = [0.82, 0.85, 0.9]
-try:
-    view.UseColorPaletteForBackground = 0
-except AttributeError:
-    pass
-display = Show(interp, view)
-ColorBy(display, ("CELLS", "EdgeLengthDeviation"))
-lut = GetColorTransferFunction("EdgeLengthDeviation")
-lut.ApplyPreset("Reds", True)
-lut.InvertTransferFunction()
-lut.AutomaticRescaleRangeMode = "Never"
-lut.RescaleTransferFunction(0.0, 0.02)
-scene = GetAnimationScene()
-scene.UpdateAnimationUsingDataTimeSteps()
-scene.AnimationTime = 1.5
-view.CameraPosition = [4.2, 0.9, -0.3]
-view.CameraFocalPoint = [0.0, 0.7, -0.3]
-view.CameraViewUp = [0.0, 1.0, 0.0]
-view.CameraViewAngle = 30.0
-Render(view)
+view = horse_view(interp, 1.5)
 expect(view.ViewTime == 1.5, "the view shows time 1.5, got %g" % view.ViewTime)
 if not smtesting.DoRegressionTesting(view.SMProxy):
     failures.append("image")
