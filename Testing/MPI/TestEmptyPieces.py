@@ -39,62 +39,72 @@ for name, (proxy, time) in sorted(frames.items()):
         print("FAILED: %s differs from the serial output" % name)
         failures += 1
 if mode == "serial":
-    # Each pose also as a partitioned .pvtp of two pieces for the split-poses
-    # test (the XML partitioned reader gives each rank a piece): each piece
-    # holds half of the triangles and their points, once without global ids,
-    # once with those Generate Global Ids gives. Inline binary data.
-    from vtkmodules.vtkCommonCore import vtkPoints
+    from vtkmodules.vtkCommonCore import vtkIdList, vtkPoints
     from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
     from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
 
-    for frame, ids in ((f, i) for f in (1, 10, 20) for i in ("", "-ids")):
-        pose = PLYReader(FileNames=[data + "/horse-gallop-%04d.ply" % frame])
-        whole = servermanager.Fetch(GenerateGlobalIds(Input=pose) if ids else pose)
+    def rows(array, which):
+        part = numpy_to_vtk(vtk_to_numpy(array)[which].copy(), deep=1, array_type=array.GetDataType())
+        part.SetName(array.GetName())
+        return part
+
+    def write_split(stem, whole):
+        """`whole` as a partitioned .pvtp of two pieces, for the split-poses
+        test (the XML partitioned reader gives each rank a piece): each piece
+        holds half of the cells (triangles or bones) and their points, the
+        first also the points on no cell, in reverse order so that gathering
+        must map them. Inline binary data."""
         n = whole.GetNumberOfCells()
-        triangles = vtk_to_numpy(whole.GetPolys().GetConnectivityArray()).reshape(-1, 3)
-        unused = numpy.setdiff1d(numpy.arange(whole.GetNumberOfPoints()), triangles)
+        cells = [[whole.GetCell(c).GetPointId(k) for k in range(whole.GetCell(c).GetNumberOfPoints())]
+                 for c in range(n)]
+        unused = numpy.setdiff1d(numpy.arange(whole.GetNumberOfPoints()), [i for c in cells for i in c])
+        lines = whole.GetNumberOfLines() > 0
         pieces = []
         for piece, (begin, end) in enumerate(((0, n // 2), (n // 2, n))):
-            # The piece's own points (the first piece also those on no
-            # triangle), in reverse order, so that gathering must map them.
-            mine = numpy.union1d(triangles[begin:end], unused if piece == 0 else [])[::-1].astype(numpy.int64)
+            used = [i for c in cells[begin:end] for i in c] + (list(unused) if piece == 0 else [])
+            mine = numpy.unique(used)[::-1].astype(numpy.int64)
             local = numpy.full(whole.GetNumberOfPoints(), -1, dtype=numpy.int64)
             local[mine] = numpy.arange(len(mine))
             half = vtkPolyData()
             half.SetPoints(vtkPoints())
-            half.GetPoints().SetData(numpy_to_vtk(vtk_to_numpy(whole.GetPoints().GetData())[mine].copy(), deep=1))
+            half.GetPoints().SetData(rows(whole.GetPoints().GetData(), mine))
             for k in range(whole.GetPointData().GetNumberOfArrays()):
-                a = whole.GetPointData().GetArray(k)
-                rows = numpy_to_vtk(vtk_to_numpy(a)[mine].copy(), deep=1, array_type=a.GetDataType())
-                rows.SetName(a.GetName())
-                half.GetPointData().AddArray(rows)
-            polys = vtkCellArray()
-            for tri in local[triangles[begin:end]]:
-                polys.InsertNextCell(3, [int(i) for i in tri])
-            half.SetPolys(polys)
+                half.GetPointData().AddArray(rows(whole.GetPointData().GetArray(k), mine))
+            connectivity = vtkCellArray()
+            for c in cells[begin:end]:
+                ids = vtkIdList()
+                for i in c:
+                    ids.InsertNextId(int(local[i]))
+                connectivity.InsertNextCell(ids)
+            (half.SetLines if lines else half.SetPolys)(connectivity)
             for k in range(whole.GetCellData().GetNumberOfArrays()):
-                a = whole.GetCellData().GetArray(k)
-                rows = numpy_to_vtk(vtk_to_numpy(a)[begin:end].copy(), deep=1, array_type=a.GetDataType())
-                rows.SetName(a.GetName())
-                half.GetCellData().AddArray(rows)
-            name = "horse-%d%s-piece%d.vtp" % (frame, ids, piece)
+                half.GetCellData().AddArray(rows(whole.GetCellData().GetArray(k), slice(begin, end)))
+            name = "%s-piece%d.vtp" % (stem, piece)
             writer = vtkXMLPolyDataWriter()
             writer.SetDataModeToBinary()
             writer.SetInputData(half)
             writer.SetFileName(os.path.join(folder, name))
             writer.Write()
             pieces.append('    <Piece Source="%s"/>' % name)
-        with open(os.path.join(folder, "horse-%d%s.pvtp" % (frame, ids)), "w") as pvtp:
-            arrays = ('    <PPointData GlobalIds="GlobalPointIds"><PDataArray type="Int64" Name="GlobalPointIds"/>'
-                      '</PPointData>\n    <PCellData GlobalIds="GlobalCellIds"><PDataArray type="Int64" '
-                      'Name="GlobalCellIds"/></PCellData>\n') if ids else ""
+        ids = whole.GetPointData().GetArray("GlobalPointIds") is not None
+        arrays = ('    <PPointData GlobalIds="GlobalPointIds"><PDataArray type="Int64" Name="GlobalPointIds"/>'
+                  '</PPointData>\n    <PCellData GlobalIds="GlobalCellIds"><PDataArray type="Int64" '
+                  'Name="GlobalCellIds"/></PCellData>\n') if ids else ""
+        kind = "Float32" if whole.GetPoints().GetData().GetDataTypeAsString() == "float" else "Float64"
+        with open(os.path.join(folder, stem + ".pvtp"), "w") as pvtp:
             pvtp.write('<?xml version="1.0"?>\n<VTKFile type="PPolyData" version="0.1">\n'
-                       '  <PPolyData GhostLevel="0">\n' + arrays + '    <PPoints><PDataArray type="Float32" '
-                       'NumberOfComponents="3"/></PPoints>\n' + "\n".join(pieces) +
+                       '  <PPolyData GhostLevel="0">\n' + arrays + '    <PPoints><PDataArray type="%s" '
+                       'NumberOfComponents="3"/></PPoints>\n' % kind + "\n".join(pieces) +
                        '\n  </PPolyData>\n</VTKFile>\n')
-    # The walk skeleton split the same way: half of its bones per piece. Its
-    # global ids are the joints' numbers: Generate Global Ids would merge the
-    # end sites that sit on their joints (zero-length bones) into one point.
+
+    # The horse, once without global ids and once with those Generate Global Ids gives.
+    for frame in (1, 10, 20):
+        pose = PLYReader(FileNames=[data + "/horse-gallop-%04d.ply" % frame])
+        write_split("horse-%d" % frame, servermanager.Fetch(pose))
+        write_split("horse-%d-ids" % frame, servermanager.Fetch(GenerateGlobalIds(Input=pose)))
+    # The walk skeleton, with the joints' numbers as global ids: Generate
+    # Global Ids would merge the end sites that sit on their joints
+    # (zero-length bones) into one point.
     for frame in (0, 240):
         whole = servermanager.Fetch(XMLPolyDataReader(FileName=[data + "/skeleton-walk-%04d.vtp" % frame]))
         for attributes, count, name in ((whole.GetPointData(), whole.GetNumberOfPoints(), "GlobalPointIds"),
@@ -102,36 +112,7 @@ if mode == "serial":
             numbers = numpy_to_vtk(numpy.arange(count, dtype=numpy.int64), deep=1, array_type=12)  # VTK_ID_TYPE
             numbers.SetName(name)
             attributes.SetGlobalIds(numbers)
-        n = whole.GetNumberOfCells()
-        pieces = []
-        for piece, (begin, end) in enumerate(((0, n // 2), (n // 2, n))):
-            half = vtkPolyData()
-            half.SetPoints(whole.GetPoints())
-            half.GetPointData().ShallowCopy(whole.GetPointData())
-            lines = vtkCellArray()
-            for c in range(begin, end):
-                lines.InsertNextCell(whole.GetCell(c).GetPointIds())
-            half.SetLines(lines)
-            for k in range(whole.GetCellData().GetNumberOfArrays()):
-                a = whole.GetCellData().GetArray(k)
-                rows = numpy_to_vtk(vtk_to_numpy(a)[begin:end].copy(), deep=1, array_type=a.GetDataType())
-                rows.SetName(a.GetName())
-                half.GetCellData().AddArray(rows)
-            name = "walk-%d-piece%d.vtp" % (frame, piece)
-            writer = vtkXMLPolyDataWriter()
-            writer.SetDataModeToBinary()
-            writer.SetInputData(half)
-            writer.SetFileName(os.path.join(folder, name))
-            writer.Write()
-            pieces.append('    <Piece Source="%s"/>' % name)
-        kind = "Float32" if whole.GetPoints().GetData().GetDataTypeAsString() == "float" else "Float64"
-        with open(os.path.join(folder, "walk-%d.pvtp" % frame), "w") as pvtp:
-            pvtp.write('<?xml version="1.0"?>\n<VTKFile type="PPolyData" version="0.1">\n'
-                       '  <PPolyData GhostLevel="0">\n    <PPointData GlobalIds="GlobalPointIds"><PDataArray '
-                       'type="Int64" Name="GlobalPointIds"/></PPointData>\n    <PCellData GlobalIds="GlobalCellIds">'
-                       '<PDataArray type="Int64" Name="GlobalCellIds"/></PCellData>\n    <PPoints><PDataArray '
-                       'type="%s" NumberOfComponents="3"/></PPoints>\n' % kind +
-                       "\n".join(pieces) + '\n  </PPolyData>\n</VTKFile>\n')
+        write_split("walk-%d" % frame, whole)
     print("saved %d serial frames" % len(frames))
 elif failures == 0:
     print("%d frames match the serial output" % len(frames))
