@@ -14,6 +14,7 @@
 #include "vtkMultiProcessController.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
 #include <map>
@@ -21,34 +22,36 @@
 
 namespace imorph
 {
-bool OnSeveralRanks()
+bool OnSeveralRanks(vtkInformation* outInfo)
 {
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-  return controller && controller->GetNumberOfProcesses() > 1;
+  vtkInformationIntegerKey* pieces = vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES();
+  return controller && controller->GetNumberOfProcesses() > 1 && outInfo && outInfo->Has(pieces) &&
+    outInfo->Get(pieces) > 1;
 }
 
-int RanksHolding(bool holdsPoints)
+int RanksHolding(vtkInformation* outInfo, bool holdsPoints)
 {
-  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-  if (!controller || controller->GetNumberOfProcesses() < 2)
+  if (!OnSeveralRanks(outInfo))
   {
     return holdsPoints ? 1 : 0;
   }
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
   int mine = holdsPoints ? 1 : 0, all = 0;
   controller->AllReduce(&mine, &all, 1, vtkCommunicator::SUM_OP);
   return all;
 }
 
-bool AnySplit(const std::vector<bool>& holdsPoints)
+bool AnySplit(vtkInformation* outInfo, const std::vector<bool>& holdsPoints)
 {
-  if (!OnSeveralRanks())
+  if (!OnSeveralRanks(outInfo))
   {
     return false;
   }
   bool split = false;
   for (bool holds : holdsPoints)
   {
-    split = RanksHolding(holds) > 1 || split; // every rank reduces every pose
+    split = RanksHolding(outInfo, holds) > 1 || split; // every rank reduces every pose
   }
   return split;
 }

@@ -8,6 +8,7 @@
 #ifndef imorph_ParallelPieces_h
 #define imorph_ParallelPieces_h
 
+#include "vtkInformation.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
@@ -17,17 +18,21 @@
 
 namespace imorph
 {
-/// Whether the pipeline runs on several ranks (the global controller's).
-bool OnSeveralRanks();
+/// Whether the request `outInfo` is one rank's share of a pipeline run on
+/// several ranks together: the global controller has several ranks and the
+/// request asks for one piece of several. A rank that asks for the whole data
+/// (piece 0 of 1, as a plain VTK pipeline does, or a script computing its own
+/// frames) runs alone, and never waits for the others.
+bool OnSeveralRanks(vtkInformation* outInfo);
 
 /// On how many ranks the piece has points: every rank must call it for the
 /// same request (the filters run on every rank together). 1 when serial.
-int RanksHolding(bool holdsPoints);
+int RanksHolding(vtkInformation* outInfo, bool holdsPoints);
 
 /// Whether any of the poses (each given by whether this rank's piece has
 /// points) is split over several ranks. Every rank must ask about the same
 /// poses in the same order.
-bool AnySplit(const std::vector<bool>& holdsPoints);
+bool AnySplit(vtkInformation* outInfo, const std::vector<bool>& holdsPoints);
 
 /// A pose gathered whole, on every rank, from every rank's piece: points in
 /// global point id order, cells in global cell id order (without

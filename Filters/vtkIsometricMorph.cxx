@@ -197,8 +197,8 @@ int vtkIsometricMorph::RequestData(vtkInformation* vtkNotUsed(request),
   // nothing to do.
   const bool holdsSource = source && source->GetNumberOfElements(vtkDataObject::POINT) > 0;
   const bool holdsTarget = target && target->GetNumberOfElements(vtkDataObject::POINT) > 0;
-  const bool split = imorph::AnySplit({ holdsSource, holdsTarget });
-  if (!split && source && target && !holdsSource && !holdsTarget && imorph::OnSeveralRanks())
+  const bool split = imorph::AnySplit(outInfo, { holdsSource, holdsTarget });
+  if (!split && source && target && !holdsSource && !holdsTarget && imorph::OnSeveralRanks(outInfo))
   {
     return 1;
   }

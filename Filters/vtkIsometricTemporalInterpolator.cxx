@@ -336,8 +336,8 @@ int vtkIsometricTemporalInterpolator::Execute(vtkInformation*,
   {
     held.push_back(input->GetNumberOfElements(vtkDataObject::POINT) > 0);
   }
-  const bool split = imorph::AnySplit(held);
-  if (!split && imorph::OnSeveralRanks() && std::find(held.begin(), held.end(), true) == held.end())
+  const bool split = imorph::AnySplit(outInfo, held);
+  if (!split && imorph::OnSeveralRanks(outInfo) && std::find(held.begin(), held.end(), true) == held.end())
   {
     output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), time);
     return 1;

@@ -368,6 +368,17 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="NumberOfSegmentSetups" command="GetNumberOfSegmentSetups"
+                         information_only="1">
+        <SimpleIntInformationHelper/>
+        <Documentation>
+          How many segment setups this filter has made so far: each segment
+          is set up once while it stays cached, so a count above the number
+          of segments played means the cache is too small for the order
+          the frames are asked in.
+        </Documentation>
+      </IntVectorProperty>
+
       <DoubleVectorProperty name="TimestepValues" information_only="1"
                             repeatable="1">
         <TimeStepsInformationHelper/>

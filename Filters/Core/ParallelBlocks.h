@@ -10,16 +10,26 @@
 #define imorph_ParallelBlocks_h
 
 #include <algorithm>
+#include <cstdlib>
 #include <thread>
 #include <utility>
 #include <vector>
 
 namespace imorph
 {
-/// Threads to use when the caller asks for 0: every core.
+/// Threads to use when the caller asks for 0: every core, or at most
+/// VTK_SMP_MAX_THREADS where that is set (VTK's own variable for its SMP
+/// tools, so that one setting bounds the whole pipeline, e.g. to run one
+/// process per core under MPI).
 inline int DefaultThreads()
 {
-  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  static const int threads = [] {
+    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const char* bound = std::getenv("VTK_SMP_MAX_THREADS");
+    const int most = bound ? std::atoi(bound) : 0;
+    return most > 0 ? std::min(cores, most) : cores;
+  }();
+  return threads;
 }
 
 /// Calls f(begin, end) on contiguous blocks covering [0, count). Blocks of

@@ -260,7 +260,7 @@ void SupernodalCholesky::Solve(Points& b, bool parallel) const
   w.rightCols(2 * nTop).setZero();
   // The two parts touch disjoint columns (their top updates go to their own
   // copies), so they may run at once; the arithmetic is the same either way.
-  const bool threads = parallel && n >= ParallelColumns && this->HasTwoParts();
+  const bool threads = parallel && n >= ParallelColumns && this->HasTwoParts() && DefaultThreads() > 1;
   RunTwo(threads, [&](int part) { this->Forward(part, w); });
   for (int k = 0; k < nTop; ++k)
   {

@@ -1,6 +1,7 @@
 # The filters under MPI (pvbatch on 2 and 3 ranks), each run compared with
 # the serial output the same tests save first.
-set(mpi_tests MPI.SerialReference MPI.EmptyPieces2 MPI.EmptyPieces3 MPI.SplitPoses)
+set(mpi_tests MPI.SerialReference MPI.EmptyPieces2 MPI.EmptyPieces3 MPI.SplitPoses
+  MPI.FramesInParallel2 MPI.FramesInParallel3 MPI.FramesInParallelMatch2 MPI.FramesInParallelMatch3)
 find_program(ISOMETRICMORPH_MPIEXEC NAMES mpiexec mpirun)
 if (NOT TARGET ParaView::pvbatch OR NOT TARGET ParaView::pvpython OR NOT ISOMETRICMORPH_MPIEXEC)
   foreach (test IN LISTS mpi_tests)
@@ -33,3 +34,33 @@ isometricmorph_add_checked_test(NAME MPI.SplitPoses
           "$<TARGET_FILE:ParaView::pvbatch>" "${CMAKE_CURRENT_SOURCE_DIR}/TestSplitPoses.py"
           "${ISOMETRICMORPH_PLUGIN_PATH}" "${reference}")
 set_tests_properties(MPI.SplitPoses PROPERTIES FIXTURES_REQUIRED mpi_reference RUN_SERIAL ON TIMEOUT 180)
+
+# Frames in parallel (Examples/frames_in_parallel.py): each rank computes its
+# own contiguous share of the 9 time steps, one thread each, and sets up only
+# the segments its share touches: 2 in all on 2 ranks, 4 on 3 (the middle
+# share straddles the middle keyframe); shares of every other frame would need
+# 4 on 2 ranks. The frames written equal the serial output.
+set(setups_on_2 2)
+set(setups_on_3 4)
+foreach (ranks IN ITEMS 2 3)
+  set(frames "${CMAKE_CURRENT_BINARY_DIR}/frames${ranks}")
+  # No frame of an earlier run may stand in for one this run failed to write.
+  add_test(NAME MPI.FramesInParallelClean${ranks} COMMAND "${CMAKE_COMMAND}" -E rm -rf "${frames}")
+  set_tests_properties(MPI.FramesInParallelClean${ranks} PROPERTIES FIXTURES_SETUP clean_frames${ranks})
+  isometricmorph_add_checked_test(NAME MPI.FramesInParallel${ranks}
+    EXPECT "wrote 9 frames on ${ranks} ranks [(]${setups_on_${ranks}} segment setups in all[)]"
+    REJECT "ERR[|]"
+    COMMAND "${ISOMETRICMORPH_MPIEXEC}" --allow-run-as-root --oversubscribe -n ${ranks}
+            "$<TARGET_FILE:ParaView::pvbatch>" --symmetric "${CMAKE_SOURCE_DIR}/Examples/frames_in_parallel.py"
+            "${ISOMETRICMORPH_PLUGIN_PATH}" "${frames}" --resample 4
+            "${ISOMETRICMORPH_DATA_DIR}/horse-gallop-0001.ply" "${ISOMETRICMORPH_DATA_DIR}/horse-gallop-0010.ply"
+            "${ISOMETRICMORPH_DATA_DIR}/horse-gallop-0020.ply")
+  set_tests_properties(MPI.FramesInParallel${ranks} PROPERTIES FIXTURES_SETUP parallel_frames${ranks}
+    FIXTURES_REQUIRED clean_frames${ranks}
+    ENVIRONMENT "VTK_SMP_MAX_THREADS=1;OMP_NUM_THREADS=1" RUN_SERIAL ON TIMEOUT 180)
+  isometricmorph_add_checked_test(NAME MPI.FramesInParallelMatch${ranks}
+    EXPECT "9 frames written in parallel match the serial output"
+    COMMAND "$<TARGET_FILE:ParaView::pvpython>" "${CMAKE_CURRENT_SOURCE_DIR}/CompareFrames.py" "${frames}" "${reference}")
+  set_tests_properties(MPI.FramesInParallelMatch${ranks} PROPERTIES
+    FIXTURES_REQUIRED "mpi_reference;parallel_frames${ranks}")
+endforeach ()

@@ -19,7 +19,7 @@ a = PLYReader(FileNames=[data + "/horse-gallop-0001.ply"])
 b = PLYReader(FileNames=[data + "/horse-gallop-0020.ply"])
 pair = IsometricMorph(Input=a, Target=b)
 series = PLYReader(FileNames=[data + "/horse-gallop-%04d.ply" % k for k in (1, 10, 20)])
-play = IsometricTemporalInterpolator(Input=series, ResampleFactor=2)
+play = IsometricTemporalInterpolator(Input=series, ResampleFactor=4)
 
 walk = IsometricMorph(Input=XMLPolyDataReader(FileName=[data + "/skeleton-walk-0000.vtp"]),
                       Target=XMLPolyDataReader(FileName=[data + "/skeleton-walk-0240.vtp"]))

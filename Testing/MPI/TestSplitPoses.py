@@ -28,7 +28,7 @@ def read(frames, ids):
 failures = []
 # Without global ids: refused.
 pair = IsometricMorph(Input=read([1], ""), Target=read([20], ""))
-play = IsometricTemporalInterpolator(Input=read([1, 10, 20], ""), ResampleFactor=2)
+play = IsometricTemporalInterpolator(Input=read([1, 10, 20], ""), ResampleFactor=4)
 for proxy, time in ((pair, 0.5), (play, 0.5)):
     proxy.UpdatePipeline(time)
     if servermanager.Fetch(proxy).GetNumberOfPoints():
@@ -36,7 +36,7 @@ for proxy, time in ((pair, 0.5), (play, 0.5)):
 
 # With global ids: gathered, equal to the serial output.
 pair = IsometricMorph(Input=read([1], "-ids"), Target=read([20], "-ids"))
-play = IsometricTemporalInterpolator(Input=read([1, 10, 20], "-ids"), ResampleFactor=2)
+play = IsometricTemporalInterpolator(Input=read([1, 10, 20], "-ids"), ResampleFactor=4)
 walk = IsometricMorph(Input=XMLPartitionedPolydataReader(FileName=[folder + "/walk-0.pvtp"]),
                       Target=XMLPartitionedPolydataReader(FileName=[folder + "/walk-240.pvtp"]))
 frames = {"pair-0.5": (pair, 0.5), "walk-0.5": (walk, 0.5)}
