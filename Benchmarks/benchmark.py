@@ -7,7 +7,9 @@ peak memory is its own), collects the CSV rows and writes the report
     benchmark.py --build build --quick --out /tmp/bench   # small meshes, few frames
 
 --report-only CSV regenerates the report from an existing results file (and
-the scaling rounds from scaling.csv beside it, when present).
+the scaling rounds and frames in parallel from scaling.csv and parallel.csv
+beside it, when present). --parallel-frames reruns only the frames in
+parallel (parallel_frames.py) and regenerates the report with them.
 
 The exit code is 1 when a target in the report is missed (each one printed;
 in quick mode they are printed only).
@@ -19,6 +21,8 @@ import os
 import platform
 import subprocess
 import sys
+
+import parallel_frames
 
 METHODS = ["Linear", "LeastSquares", "DeformationGradient", "Paper", "Refined"]
 # The refined method's quality/time curve: iterations, and the soft normal pull.
@@ -47,11 +51,13 @@ FIELDS_REQUIRED = ["mesh", "method", "triangles", "backend", "solver", "normals_
 # VTK, CHOLMOD with OpenBLAS's default threads. OPENBLAS_NUM_THREADS=1 in the
 # environment makes every figure single-threaded (the report says which).
 ENV = dict(os.environ)
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
 
 
-def run(cmd, **kw):
+def run(cmd, env=None, **kw):
     print("+", " ".join(cmd), flush=True)
-    return subprocess.run(cmd, check=True, env=ENV, **kw)
+    return subprocess.run(cmd, check=True, env=env or ENV, **kw)
 
 
 def measure(build, out_csv, mesh, source, target, method, frames, solver=None, iterations=None,
@@ -107,15 +113,19 @@ def sweep(build, out_csv, mesh, source, target, frames):
         measure(build, out_csv, mesh, source, target, "Refined", frames, iterations=n, normal_weight=w)
 
 
+def subdivide_poses(levels, prefix, poses):
+    """Writes prefix-<suffix>.ply for each {suffix: pose}, Loop-subdivided."""
+    os.makedirs(os.path.dirname(prefix), exist_ok=True)
+    run(["pvpython", os.path.join(HERE, "subdivide.py"), str(levels), prefix] +
+        ["%s=%s" % item for item in poses.items()])
+
+
 def subdivide(shared, out, name, levels):
     prefix = os.path.join(out, "meshes", name)
     src, tgt = prefix + "-source.ply", prefix + "-target.ply"
     if not (os.path.exists(src) and os.path.exists(tgt)):
-        os.makedirs(os.path.dirname(prefix), exist_ok=True)
-        here = os.path.dirname(os.path.abspath(__file__))
-        run(["pvpython", os.path.join(here, "subdivide.py"),
-             os.path.join(shared, "elephant/elephant-pose-reference.ply"),
-             os.path.join(shared, "elephant/elephant-pose-2.ply"), str(levels), prefix])
+        subdivide_poses(levels, prefix, {"source": os.path.join(shared, "elephant/elephant-pose-reference.ply"),
+                                         "target": os.path.join(shared, "elephant/elephant-pose-2.ply")})
     return src, tgt
 
 
@@ -484,7 +494,7 @@ def draw_plots(rows, meshes, real, report_dir):
     plt.close(fig)
 
 
-def write_report(rows, report_dir, command, rounds=None):
+def write_report(rows, report_dir, command, rounds=None, parallel=None):
     """Writes REPORT.md and its plots from the rows; returns the targets missed."""
     os.makedirs(report_dir, exist_ok=True)
     meshes = []
@@ -507,6 +517,8 @@ def write_report(rows, report_dir, command, rounds=None):
     targets, missed = target_section(rows, real, rounds)
     lines += targets
     lines += solver_section(rows)
+    if parallel:
+        lines += parallel_frames.section(parallel, os.cpu_count() or 1)
     draw_plots(rows, meshes, real, report_dir)
     lines += ["", "## Plots", "", "![Time per frame against size](frame_time.png)", "",
               "![Error metrics per method and mesh](errors.png)", "",
@@ -533,17 +545,32 @@ def main():
     p.add_argument("--report", help="where REPORT.md and the plots go (default: OUT)")
     p.add_argument("--quick", action="store_true", help="small meshes, few frames (a test)")
     p.add_argument("--report-only", metavar="CSV")
+    p.add_argument("--parallel-frames", action="store_true",
+                   help="only the frames-in-parallel runs; the rest of the report from REPORT's results.csv")
     a = p.parse_args()
     report = a.report or a.out
-    if a.report_only:
-        rows = read_rows(a.report_only)
-        scaling = os.path.join(os.path.dirname(os.path.abspath(a.report_only)), "scaling.csv")
+    if a.report_only or a.parallel_frames:
+        csv_dir = os.path.dirname(os.path.abspath(a.report_only)) if a.report_only else report
+        if a.parallel_frames:
+            os.makedirs(a.out, exist_ok=True)
+            fresh = os.path.join(a.out, "parallel.csv")
+            if os.path.exists(fresh):
+                os.remove(fresh)
+            parallel_frames.measure(a.build, ROOT, fresh, parallel_frames.keyframes(a.shared, a.out, subdivide_poses),
+                                    ENV, run)
+            import shutil
+            shutil.copy(fresh, os.path.join(report, "parallel.csv"))
+        rows = read_rows(a.report_only or os.path.join(csv_dir, "results.csv"))
+        scaling = os.path.join(csv_dir, "scaling.csv")
+        parallel = os.path.join(csv_dir, "parallel.csv")
         return report_targets(write_report(rows, report, "./run.sh bench",
-                                           read_scaling(scaling) if os.path.exists(scaling) else None))
+                                           read_scaling(scaling) if os.path.exists(scaling) else None,
+                                           parallel_frames.read(parallel) if os.path.exists(parallel) else None))
     os.makedirs(a.out, exist_ok=True)
     results = os.path.join(a.out, "results.csv")
     scaling = os.path.join(a.out, "scaling.csv")
-    for stale in (results, scaling):
+    parallel = os.path.join(a.out, "parallel.csv")
+    for stale in (results, scaling, parallel):
         if os.path.exists(stale):
             os.remove(stale)
     if a.quick:
@@ -572,6 +599,8 @@ def main():
             measure(a.build, results, mesh, src, tgt, "LeastSquares", 20, solver="ldlt")
         scaling_rounds(a.build, scaling, *[(m, *subdivide(a.shared, a.out, m, levels))
                                            for m, levels in SUBDIVIDED], SCALING_ROUNDS, 20)
+        parallel_frames.measure(a.build, ROOT, parallel, parallel_frames.keyframes(a.shared, a.out, subdivide_poses),
+                                ENV, run)
     rows = read_rows(results)
     expected = {(m, meth) for m, _, _ in (QUICK if a.quick else REAL) for meth in METHODS}
     missing = expected - {(r["mesh"], r["method"]) for r in rows}
@@ -579,11 +608,12 @@ def main():
         print("missing results:", sorted(missing))
         return 1
     rounds = read_scaling(scaling)
-    missed = write_report(rows, report, "./run.sh bench", rounds)
+    missed = write_report(rows, report, "./run.sh bench", rounds,
+                          parallel_frames.read(parallel) if os.path.exists(parallel) else None)
     if not a.quick:
         import shutil
-        shutil.copy(results, os.path.join(report, "results.csv"))
-        shutil.copy(scaling, os.path.join(report, "scaling.csv"))
+        for done in (results, scaling, parallel):
+            shutil.copy(done, os.path.join(report, os.path.basename(done)))
     print("benchmark: %d results parsed, %d scaling rounds, %d targets missed" % (
         len(rows), len(rounds), len(missed)))
     if a.quick:

@@ -1,14 +1,15 @@
-# Larger pose pairs for scaling runs: both poses of a pair subdivided by the
-# same Loop filter, so they keep sharing connectivity (point i of one is
-# point i of the other). Writes binary PLY.
-#   pvpython subdivide.py source.ply target.ply levels out_prefix
+# Larger poses for scaling runs: every pose subdivided by the same Loop
+# filter, so they keep sharing connectivity (point i of one is point i of the
+# others). Writes binary PLY, one out_prefix-<suffix>.ply per pose.
+#   pvpython subdivide.py levels out_prefix suffix=pose.ply [suffix=pose.ply ...]
 import sys
 
 from vtkmodules.vtkFiltersModeling import vtkLoopSubdivisionFilter
 from vtkmodules.vtkIOPLY import vtkPLYReader, vtkPLYWriter
 
-source, target, levels, prefix = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4]
-for name, path in (("source", source), ("target", target)):
+levels, prefix = int(sys.argv[1]), sys.argv[2]
+for pose in sys.argv[3:]:
+    name, path = pose.split("=", 1)
     reader = vtkPLYReader()
     reader.SetFileName(path)
     loop = vtkLoopSubdivisionFilter()
