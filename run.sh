@@ -17,7 +17,8 @@ JOBS=$(nproc)
 # packages its CMake configuration looks for (Qt5 and VTK's third-party
 # libraries; each one was found missing by configuring against a bare
 # paraview-dev), Eigen, the Boost Graph Library and CHOLMOD for the core, Xvfb for
-# rendering without a display, and mpiexec for the MPI tests.
+# rendering without a display, mpiexec for the MPI tests, and expat's headers for
+# the MPI tests' work-around of its reparse deferral (Testing/MPI/ExpatNoDeferral.c).
 PACKAGES=(
   cmake ninja-build g++ pkg-config
   paraview paraview-dev python3-paraview
@@ -26,7 +27,7 @@ PACKAGES=(
   libutfcpp-dev libhdf5-dev libogg-dev libtheora-dev libswscale-dev libavformat-dev libavcodec-dev
   libfreetype-dev libgl2ps-dev libnetcdf-dev
   libgdal-dev libopenmpi-dev openmpi-bin libglew-dev libdouble-conversion-dev
-  xvfb xauth python3-matplotlib
+  xvfb xauth python3-matplotlib libexpat1-dev
 )
 
 setup() {

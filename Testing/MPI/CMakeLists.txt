@@ -1,7 +1,8 @@
 # The filters under MPI (pvbatch on 2 and 3 ranks), each run compared with
 # the serial output the same tests save first.
 set(mpi_tests MPI.SerialReference MPI.EmptyPieces2 MPI.EmptyPieces3 MPI.SplitPoses
-  MPI.FramesInParallel2 MPI.FramesInParallel3 MPI.FramesInParallelMatch2 MPI.FramesInParallelMatch3)
+  MPI.FramesInParallel2 MPI.FramesInParallel3 MPI.FramesInParallelMatch2 MPI.FramesInParallelMatch3
+  MPI.RedistributedReference MPI.Redistributed2 MPI.Redistributed3)
 find_program(ISOMETRICMORPH_MPIEXEC NAMES mpiexec mpirun)
 if (NOT TARGET ParaView::pvbatch OR NOT TARGET ParaView::pvpython OR NOT ISOMETRICMORPH_MPIEXEC)
   foreach (test IN LISTS mpi_tests)
@@ -63,4 +64,48 @@ foreach (ranks IN ITEMS 2 3)
     COMMAND "$<TARGET_FILE:ParaView::pvpython>" "${CMAKE_CURRENT_SOURCE_DIR}/CompareFrames.py" "${frames}" "${reference}")
   set_tests_properties(MPI.FramesInParallelMatch${ranks} PROPERTIES
     FIXTURES_REQUIRED "mpi_reference;parallel_frames${ranks}")
+endforeach ()
+
+# Poses spread by RedistributeDataSet, on 2 and 3 ranks, against the same
+# pipeline run serially. Where expat defers reparsing (Debian 12's, since its
+# fix of CVE-2023-52425), RedistributeDataSet fails by itself unless every
+# rank preloads ExpatNoDeferral.
+find_package(EXPAT)
+set(preload)
+if (EXPAT_FOUND)
+  include(CheckSymbolExists)
+  set(CMAKE_REQUIRED_INCLUDES "${EXPAT_INCLUDE_DIRS}")
+  set(CMAKE_REQUIRED_LIBRARIES "${EXPAT_LIBRARIES}")
+  check_symbol_exists(XML_SetReparseDeferralEnabled "expat.h" ISOMETRICMORPH_EXPAT_DEFERS)
+  unset(CMAKE_REQUIRED_INCLUDES)
+  unset(CMAKE_REQUIRED_LIBRARIES)
+  if (ISOMETRICMORPH_EXPAT_DEFERS)
+    add_library(ExpatNoDeferral MODULE ExpatNoDeferral.c)
+    target_link_libraries(ExpatNoDeferral PRIVATE EXPAT::EXPAT ${CMAKE_DL_LIBS})
+    set(preload "LD_PRELOAD=$<TARGET_FILE:ExpatNoDeferral>")
+  endif ()
+endif ()
+if (NOT EXPAT_FOUND)
+  foreach (test IN ITEMS MPI.RedistributedReference MPI.Redistributed2 MPI.Redistributed3)
+    isometricmorph_add_skipped_test(${test} "expat's headers (libexpat1-dev) are missing")
+  endforeach ()
+  return ()
+endif ()
+set(redistributed "${CMAKE_CURRENT_BINARY_DIR}/redistributed")
+isometricmorph_add_checked_test(NAME MPI.RedistributedReference EXPECT "saved 11 serial frames of redistributed poses"
+  REJECT "ERR[|]"
+  COMMAND "${CMAKE_COMMAND}" -E env ${preload} "$<TARGET_FILE:ParaView::pvbatch>"
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestRedistributed.py"
+          "${ISOMETRICMORPH_PLUGIN_PATH}" "${ISOMETRICMORPH_DATA_DIR}" "${redistributed}" serial)
+set_tests_properties(MPI.RedistributedReference PROPERTIES FIXTURES_SETUP redistributed_reference)
+foreach (ranks IN ITEMS 2 3)
+  isometricmorph_add_checked_test(NAME MPI.Redistributed${ranks}
+    EXPECT "poses spread by RedistributeDataSet over ${ranks} ranks: 11 frames match the serial output"
+    REJECT "ERR[|]"
+    COMMAND "${ISOMETRICMORPH_MPIEXEC}" --allow-run-as-root --oversubscribe -n ${ranks}
+            $<$<BOOL:${preload}>:-x> ${preload}
+            "$<TARGET_FILE:ParaView::pvbatch>" "${CMAKE_CURRENT_SOURCE_DIR}/TestRedistributed.py"
+            "${ISOMETRICMORPH_PLUGIN_PATH}" "${ISOMETRICMORPH_DATA_DIR}" "${redistributed}" compare)
+  set_tests_properties(MPI.Redistributed${ranks} PROPERTIES FIXTURES_REQUIRED redistributed_reference
+    RUN_SERIAL ON TIMEOUT 300)
 endforeach ()

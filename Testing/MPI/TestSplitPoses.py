@@ -5,9 +5,7 @@
 # filter on the horse and on the walk skeleton (whose bones stay exact) and
 # every time step of the temporal one. Without global ids every
 # rank refuses them with a clear error and an empty output, and none hangs.
-# (RedistributeDataSet, the usual way to split, itself fails on an
-# up-to-date Debian 12: its pieces travel as XML with appended data, which
-# this expat cannot read back.)
+# (RedistributeDataSet, the usual way to split: TestRedistributed.py.)
 #   mpiexec -n N pvbatch TestSplitPoses.py <plugin> <folder of the serial test's files>
 import os
 import sys
