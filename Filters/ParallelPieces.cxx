@@ -7,6 +7,7 @@
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCellType.h"
+#include "vtkCharArray.h"
 #include "vtkCommunicator.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -18,6 +19,8 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
+#include <sstream>
 #include <tuple>
 
 namespace imorph
@@ -88,12 +91,14 @@ int KindOf(int cellType)
   }
 }
 
-// A cell as gathered: its kind, its points' global ids, its global cell id (-1: none).
+// A cell as gathered: its kind, its points' global ids, its global cell id
+// (-1: none); Row, its place among the cells gathered (not compared).
 struct CellRecord
 {
   vtkIdType Global;
   int Kind;
   std::vector<vtkIdType> Points;
+  vtkIdType Row = -1;
   bool operator<(const CellRecord& o) const
   {
     if (this->Global != o.Global)
@@ -103,6 +108,111 @@ struct CellRecord
     return std::tie(this->Kind, this->Points) < std::tie(o.Kind, o.Points);
   }
 };
+
+// The float and double arrays that every piece holding points has, with the
+// same type and components: name, type and components of each. Every rank
+// must call it (empty pieces send nothing and take what the others agree on).
+struct ArraySpec
+{
+  std::string Name;
+  int Type, Components;
+  bool operator<(const ArraySpec& o) const
+  {
+    return std::tie(this->Name, this->Type, this->Components) < std::tie(o.Name, o.Type, o.Components);
+  }
+};
+
+std::vector<ArraySpec> SharedArrays(vtkMultiProcessController* controller, vtkDataSetAttributes* attributes, bool holds)
+{
+  std::set<ArraySpec> mine;
+  for (int k = 0; holds && k < attributes->GetNumberOfArrays(); ++k)
+  {
+    vtkDataArray* a = attributes->GetArray(k);
+    if (a && a->GetName() && (a->GetDataType() == VTK_FLOAT || a->GetDataType() == VTK_DOUBLE))
+    {
+      mine.insert({ a->GetName(), a->GetDataType(), a->GetNumberOfComponents() });
+    }
+  }
+  // One line per array, "type components name"; a holding rank's list ends in
+  // a NUL, so that one with no arrays still counts.
+  std::string text;
+  for (const ArraySpec& spec : mine)
+  {
+    text += std::to_string(spec.Type) + " " + std::to_string(spec.Components) + " " + spec.Name + "\n";
+  }
+  vtkNew<vtkCharArray> sent, all;
+  if (holds)
+  {
+    for (char c : text)
+    {
+      sent->InsertNextValue(c);
+    }
+    sent->InsertNextValue('\0');
+  }
+  controller->AllGatherV(sent, all);
+  std::map<ArraySpec, int> count;
+  int holders = 0;
+  std::string list;
+  for (vtkIdType i = 0; i < all->GetNumberOfValues(); ++i)
+  {
+    if (all->GetValue(i) != '\0')
+    {
+      list += all->GetValue(i);
+      continue;
+    }
+    ++holders;
+    std::istringstream lines(list);
+    std::string line;
+    while (std::getline(lines, line))
+    {
+      std::istringstream fields(line);
+      ArraySpec spec;
+      fields >> spec.Type >> spec.Components;
+      fields.get();
+      std::getline(fields, spec.Name);
+      ++count[spec];
+    }
+    list.clear();
+  }
+  std::vector<ArraySpec> shared;
+  for (const auto& entry : count)
+  {
+    if (entry.second == holders)
+    {
+      shared.push_back(entry.first);
+    }
+  }
+  return shared;
+}
+
+// Gathers one shared array: this rank's rows in local order, the whole
+// array's row of gathered row r at place[r].
+void GatherArray(vtkMultiProcessController* controller, vtkDataSetAttributes* local, const ArraySpec& spec,
+  vtkIdType rows, const std::vector<vtkIdType>& place, vtkIdType wholeRows, vtkDataSetAttributes* whole)
+{
+  vtkDataArray* mine = rows > 0 ? local->GetArray(spec.Name.c_str()) : nullptr;
+  vtkNew<vtkDoubleArray> sent, all;
+  sent->SetNumberOfComponents(spec.Components);
+  sent->SetNumberOfTuples(mine ? rows : 0);
+  for (vtkIdType i = 0; mine && i < rows; ++i)
+  {
+    sent->SetTuple(i, mine->GetTuple(i));
+  }
+  all->SetNumberOfComponents(spec.Components);
+  controller->AllGatherV(sent, all);
+  vtkSmartPointer<vtkDataArray> array = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(spec.Type));
+  array->SetName(spec.Name.c_str());
+  array->SetNumberOfComponents(spec.Components);
+  array->SetNumberOfTuples(wholeRows);
+  for (vtkIdType r = 0; r < all->GetNumberOfTuples(); ++r)
+  {
+    if (place[r] >= 0)
+    {
+      array->SetTuple(place[r], all->GetTuple(r));
+    }
+  }
+  whole->AddArray(array);
+}
 }
 
 WholePose GatherPose(vtkPolyData* piece, const std::string& name)
@@ -150,6 +260,8 @@ WholePose GatherPose(vtkPolyData* piece, const std::string& name)
   allPoints->SetNumberOfComponents(4);
   controller->AllGatherV(points, allPoints);
   controller->AllGatherV(cells, allCells);
+  const std::vector<ArraySpec> pointArrays = SharedArrays(controller, piece->GetPointData(), n > 0);
+  const std::vector<ArraySpec> cellArrays = SharedArrays(controller, piece->GetCellData(), n > 0);
 
   WholePose pose;
   vtkIdType total = 0;
@@ -182,12 +294,14 @@ WholePose GatherPose(vtkPolyData* piece, const std::string& name)
   std::vector<CellRecord> records;
   for (vtkIdType k = 0; k < allCells->GetNumberOfValues();)
   {
-    CellRecord r{ allCells->GetValue(k), static_cast<int>(allCells->GetValue(k + 1)), {} };
+    CellRecord r{ allCells->GetValue(k), static_cast<int>(allCells->GetValue(k + 1)), {},
+      static_cast<vtkIdType>(records.size()) };
     const vtkIdType npts = allCells->GetValue(k + 2);
     r.Points.assign(allCells->GetPointer(k + 3), allCells->GetPointer(k + 3) + npts);
     k += 3 + npts;
     records.push_back(std::move(r));
   }
+  const size_t gatheredCells = records.size();
   // Each cell once (pieces may share cells), in a rank-independent order.
   std::sort(records.begin(), records.end());
   records.erase(std::unique(records.begin(), records.end(),
@@ -216,6 +330,27 @@ WholePose GatherPose(vtkPolyData* piece, const std::string& name)
   for (const CellRecord& r : local)
   {
     pose.CellOfLocal.push_back(offset[r.Kind] + index[r.Kind][r]);
+  }
+  // The pieces' float and double arrays, whole, so that the morph blends them
+  // as it would the whole pose's (a cell shared by pieces is taken once).
+  std::vector<vtkIdType> pointPlace(static_cast<size_t>(allPoints->GetNumberOfTuples()));
+  for (vtkIdType i = 0; i < allPoints->GetNumberOfTuples(); ++i)
+  {
+    pointPlace[i] = static_cast<vtkIdType>(allPoints->GetComponent(i, 0));
+  }
+  std::vector<vtkIdType> cellPlace(gatheredCells, -1);
+  for (const CellRecord& r : records)
+  {
+    cellPlace[r.Row] = offset[r.Kind] + index[r.Kind][r];
+  }
+  for (const ArraySpec& spec : pointArrays)
+  {
+    GatherArray(controller, piece->GetPointData(), spec, n, pointPlace, total, pose.Whole->GetPointData());
+  }
+  for (const ArraySpec& spec : cellArrays)
+  {
+    GatherArray(controller, piece->GetCellData(), spec, piece->GetNumberOfCells(), cellPlace,
+      pose.Whole->GetNumberOfCells(), pose.Whole->GetCellData());
   }
   return pose;
 }

@@ -45,13 +45,16 @@ struct WholePose
 };
 
 /// Gathers a split pose by its pieces' GlobalPointIds (and GlobalCellIds
-/// where present). Every rank must call it for the same pose. Throws
-/// InputError, on every rank, naming the pose when a piece has no global
-/// point ids or they do not number the points 0 .. N - 1.
+/// where present), with the float and double point and cell arrays that
+/// every piece holding points has (the ones the morph blends). Every rank
+/// must call it for the same pose. Throws InputError, on every rank, naming
+/// the pose when a piece has no global point ids or they do not number the
+/// points 0 .. N - 1.
 WholePose GatherPose(vtkPolyData* piece, const std::string& name);
 
-/// `output` is this rank's piece of the pose with the points, the morph's
-/// arrays and the field data of the whole morphed frame `whole`.
+/// `output` is this rank's piece of the pose with the points, the arrays
+/// (blended and the morph's own) and the field data of the whole morphed
+/// frame `whole`.
 void ScatterFrame(vtkPolyData* whole, vtkPolyData* piece, const WholePose& map, vtkPolyData* output);
 }
 

@@ -7,7 +7,8 @@
 # and under mpiexec ("compare"): every output point must equal the serial
 # one of the same global id, bit for bit, for the two-input filter on the
 # horse pair and on the walk skeleton (whose bones stay exact) and every time
-# step of the temporal one on three keyframes. RedistributeDataSet needs
+# step of the temporal one on three keyframes; so must the blended point and
+# cell arrays, by global point and cell id. RedistributeDataSet needs
 # ExpatNoDeferral preloaded on this Debian (see that file).
 #   [mpiexec -n N] pvbatch TestRedistributed.py <plugin> <data> <reference dir> serial|compare
 import os
@@ -27,15 +28,26 @@ failures = []
 
 # On several ranks RedistributeDataSet's pieces come back with double
 # points; the poses are made double first, so that the serial run's are too
-# and the outputs compare bit for bit.
+# and the outputs compare bit for bit. Each pose also gets a float point
+# array and a double cell array of its own, which the morph blends.
 DOUBLE_POINTS = """
-from vtkmodules.vtkCommonCore import vtkPoints
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkFloatArray, vtkPoints
 output = self.GetOutputDataObject(0)
 output.ShallowCopy(self.GetInputDataObject(0, 0))
 points = vtkPoints()
 points.SetDataTypeToDouble()
 points.DeepCopy(output.GetPoints())
 output.SetPoints(points)
+height = vtkFloatArray()
+height.SetName("Height")
+for i in range(output.GetNumberOfPoints()):
+    height.InsertNextValue(output.GetPoint(i)[1])
+output.GetPointData().AddArray(height)
+first = vtkDoubleArray()
+first.SetName("FirstPointHeight")
+for c in range(output.GetNumberOfCells()):
+    first.InsertNextValue(output.GetPoint(output.GetCell(c).GetPointId(0))[1])
+output.GetCellData().AddArray(first)
 """
 # The joints' and bones' own numbers as the global ids. RedistributeDataSet
 # merges the coincident points of pieces by position unless they carry
@@ -88,20 +100,27 @@ for name, (proxy, time) in sorted(frames.items()):
         continue
     points = vtk_to_numpy(output.GetPoints().GetData())
     ids = vtk_to_numpy(output.GetPointData().GetArray("GlobalPointIds"))
-    path = os.path.join(folder, "redistributed-%s.npy" % name)
+    cell_ids = vtk_to_numpy(output.GetCellData().GetArray("GlobalCellIds"))
+    # The points, and the blended arrays, by global point and cell id.
+    values = {"points": (points, ids), "Height": (vtk_to_numpy(output.GetPointData().GetArray("Height")), ids),
+              "FirstPointHeight": (vtk_to_numpy(output.GetCellData().GetArray("FirstPointHeight")), cell_ids)}
+    for what, (value, by) in values.items():
+        path = os.path.join(folder, "redistributed-%s-%s.npy" % (name, what))
+        if mode == "serial":
+            os.makedirs(folder, exist_ok=True)
+            if not numpy.array_equal(numpy.sort(by), numpy.arange(len(by))):
+                failures.append("%s: the serial output's global ids are not 0 .. N - 1" % name)
+            by_id = numpy.empty_like(value)
+            by_id[by] = value
+            numpy.save(path, by_id)
+            continue
+        serial = numpy.load(path)
+        if value.dtype != serial.dtype:
+            failures.append("%s: %s are %s, not %s as serially" % (name, what, value.dtype, serial.dtype))
+        if len(numpy.unique(by)) != len(serial) or not numpy.array_equal(value, serial[by]):
+            failures.append("%s: %s differ from the serial output" % (name, what))
     if mode == "serial":
-        os.makedirs(folder, exist_ok=True)
-        if not numpy.array_equal(numpy.sort(ids), numpy.arange(len(ids))):
-            failures.append("%s: the serial output's global ids are not 0 .. N - 1" % name)
-        by_id = numpy.empty_like(points)
-        by_id[ids] = points
-        numpy.save(path, by_id)
         continue
-    serial = numpy.load(path)
-    if points.dtype != numpy.float64:
-        failures.append("%s has %s points, not double" % (name, points.dtype))
-    if len(numpy.unique(ids)) != len(serial) or not numpy.array_equal(points, serial[ids]):
-        failures.append("%s differs from the serial output" % name)
     if name.startswith("walk"):
         worst = vtk_to_numpy(output.GetCellData().GetArray("EdgeLengthDeviation")).max()
         if not worst < 1e-9:
