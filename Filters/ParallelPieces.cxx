@@ -4,6 +4,7 @@
 #include "MeshTypes.h"
 #include "PolyDataMorph.h"
 
+#include "vtkAlgorithm.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCellType.h"
@@ -45,7 +46,7 @@ int RanksHolding(vtkInformation* outInfo, bool holdsPoints)
   return all;
 }
 
-bool AnySplit(vtkInformation* outInfo, const std::vector<bool>& holdsPoints)
+bool MustGather(vtkInformation* outInfo, const std::vector<bool>& holdsPoints)
 {
   if (!OnSeveralRanks(outInfo))
   {
@@ -56,7 +57,11 @@ bool AnySplit(vtkInformation* outInfo, const std::vector<bool>& holdsPoints)
   {
     split = RanksHolding(outInfo, holds) > 1 || split; // every rank reduces every pose
   }
-  return split;
+  const bool some = std::find(holdsPoints.begin(), holdsPoints.end(), true) != holdsPoints.end();
+  const bool all = std::find(holdsPoints.begin(), holdsPoints.end(), false) == holdsPoints.end();
+  int mixed = some && !all ? 1 : 0, anyMixed = 0;
+  vtkMultiProcessController::GetGlobalController()->AllReduce(&mixed, &anyMixed, 1, vtkCommunicator::MAX_OP);
+  return split || anyMixed;
 }
 
 namespace
@@ -221,9 +226,11 @@ WholePose GatherPose(vtkPolyData* piece, const std::string& name)
   const vtkIdType n = piece->GetNumberOfPoints();
   vtkDataArray* pointIds = PointIds(piece);
   vtkDataArray* cellIds = CellIds(piece);
-  int missing = n > 0 && !pointIds ? 1 : 0, anyMissing = 0;
-  controller->AllReduce(&missing, &anyMissing, 1, vtkCommunicator::MAX_OP);
-  if (anyMissing)
+  int missing[2] = { n > 0 && !pointIds ? 1 : 0, n > 0 ? 1 : 0 }, anyMissing[2] = { 0, 0 };
+  controller->AllReduce(missing, anyMissing, 2, vtkCommunicator::SUM_OP);
+  // A pose on one rank alone is whole there: its own order numbers it.
+  const bool ownOrder = anyMissing[1] == 1 && anyMissing[0] == 1;
+  if (anyMissing[0] && !ownOrder)
   {
     throw InputError(name + " is split over the ranks without GlobalPointIds, so its pieces cannot be put "
       "together: apply Generate Global Ids to the whole pose before it is split (or read it with a serial reader)");
@@ -236,7 +243,8 @@ WholePose GatherPose(vtkPolyData* piece, const std::string& name)
   {
     double p[3];
     piece->GetPoint(i, p);
-    const double row[4] = { static_cast<double>(static_cast<vtkIdType>(pointIds->GetTuple1(i))), p[0], p[1], p[2] };
+    const double row[4] = { static_cast<double>(ownOrder ? i : static_cast<vtkIdType>(pointIds->GetTuple1(i))),
+      p[0], p[1], p[2] };
     points->SetTypedTuple(i, row);
   }
   vtkNew<vtkIdTypeArray> cells, allCells;
@@ -246,13 +254,14 @@ WholePose GatherPose(vtkPolyData* piece, const std::string& name)
     vtkIdType npts;
     const vtkIdType* ids;
     piece->GetCellPoints(c, npts, ids);
-    CellRecord r{ cellIds ? static_cast<vtkIdType>(cellIds->GetTuple1(c)) : -1, KindOf(piece->GetCellType(c)), {} };
+    const vtkIdType global = ownOrder ? c : cellIds ? static_cast<vtkIdType>(cellIds->GetTuple1(c)) : -1;
+    CellRecord r{ global, KindOf(piece->GetCellType(c)), {} };
     cells->InsertNextValue(r.Global);
     cells->InsertNextValue(r.Kind);
     cells->InsertNextValue(npts);
     for (vtkIdType k = 0; k < npts; ++k)
     {
-      r.Points.push_back(static_cast<vtkIdType>(pointIds->GetTuple1(ids[k])));
+      r.Points.push_back(ownOrder ? ids[k] : static_cast<vtkIdType>(pointIds->GetTuple1(ids[k])));
       cells->InsertNextValue(r.Points.back());
     }
     local.push_back(std::move(r));
@@ -325,7 +334,7 @@ WholePose GatherPose(vtkPolyData* piece, const std::string& name)
   offset[3] = offset[2] + kinds[2]->GetNumberOfCells();
   for (vtkIdType i = 0; i < n; ++i)
   {
-    pose.PointOfLocal.push_back(static_cast<vtkIdType>(pointIds->GetTuple1(i)));
+    pose.PointOfLocal.push_back(ownOrder ? i : static_cast<vtkIdType>(pointIds->GetTuple1(i)));
   }
   for (const CellRecord& r : local)
   {
@@ -355,11 +364,14 @@ WholePose GatherPose(vtkPolyData* piece, const std::string& name)
   return pose;
 }
 
-void ScatterFrame(vtkPolyData* whole, vtkPolyData* piece, const WholePose& map, vtkPolyData* output)
+void ScatterFrame(
+  vtkPolyData* whole, vtkPolyData* piece, const WholePose& map, int precision, vtkPolyData* output)
 {
   output->ShallowCopy(piece);
   vtkNew<vtkPoints> points;
-  points->SetDataType(piece->GetPoints() ? piece->GetPoints()->GetDataType() : VTK_DOUBLE);
+  points->SetDataType(precision == vtkAlgorithm::SINGLE_PRECISION ? VTK_FLOAT
+      : precision == vtkAlgorithm::DOUBLE_PRECISION || !piece->GetPoints() ? VTK_DOUBLE
+                                                                            : piece->GetPoints()->GetDataType());
   points->SetNumberOfPoints(piece->GetNumberOfPoints());
   for (vtkIdType i = 0; i < piece->GetNumberOfPoints(); ++i)
   {

@@ -29,10 +29,11 @@ bool OnSeveralRanks(vtkInformation* outInfo);
 /// same request (the filters run on every rank together). 1 when serial.
 int RanksHolding(vtkInformation* outInfo, bool holdsPoints);
 
-/// Whether any of the poses (each given by whether this rank's piece has
-/// points) is split over several ranks. Every rank must ask about the same
-/// poses in the same order.
-bool AnySplit(vtkInformation* outInfo, const std::vector<bool>& holdsPoints);
+/// Whether the poses (each given by whether this rank's piece has points)
+/// must be gathered: one of them is split over several ranks, or they lie
+/// on different ranks (a rank holds one but not another). Every rank must
+/// ask about the same poses in the same order.
+bool MustGather(vtkInformation* outInfo, const std::vector<bool>& holdsPoints);
 
 /// A pose gathered whole, on every rank, from every rank's piece: points in
 /// global point id order, cells in global cell id order (without
@@ -44,18 +45,22 @@ struct WholePose
   std::vector<vtkIdType> PointOfLocal, CellOfLocal;
 };
 
-/// Gathers a split pose by its pieces' GlobalPointIds (and GlobalCellIds
-/// where present), with the float and double point and cell arrays that
-/// every piece holding points has (the ones the morph blends). Every rank
-/// must call it for the same pose. Throws InputError, on every rank, naming
-/// the pose when a piece has no global point ids or they do not number the
-/// points 0 .. N - 1.
+/// Gathers a pose by its pieces' GlobalPointIds and GlobalCellIds, with the
+/// float and double point and cell arrays that every piece holding points
+/// has (the ones the morph blends). A pose on one rank alone needs no ids:
+/// its own order is kept. Without GlobalCellIds the cells are ordered by
+/// their points' global ids, which is the serial morph up to round-off, not
+/// bit for bit. Every rank must call it for the same pose. Throws
+/// InputError, on every rank, naming the pose when a split pose has no
+/// global point ids or they do not number the points 0 .. N - 1.
 WholePose GatherPose(vtkPolyData* piece, const std::string& name);
 
 /// `output` is this rank's piece of the pose with the points, the arrays
 /// (blended and the morph's own) and the field data of the whole morphed
-/// frame `whole`.
-void ScatterFrame(vtkPolyData* whole, vtkPolyData* piece, const WholePose& map, vtkPolyData* output);
+/// frame `whole`; its points are of the precision asked (a
+/// vtkAlgorithm precision: DEFAULT_PRECISION keeps the piece's type).
+void ScatterFrame(
+  vtkPolyData* whole, vtkPolyData* piece, const WholePose& map, int precision, vtkPolyData* output);
 }
 
 #endif

@@ -33,7 +33,7 @@ isometricmorph_add_checked_test(NAME MPI.SplitPoses
   EXPECT "without GlobalPointIds.*split poses without global ids refused; with them [0-9]+ frames match the serial output"
   COMMAND "${ISOMETRICMORPH_MPIEXEC}" --allow-run-as-root --oversubscribe -n 2
           "$<TARGET_FILE:ParaView::pvbatch>" "${CMAKE_CURRENT_SOURCE_DIR}/TestSplitPoses.py"
-          "${ISOMETRICMORPH_PLUGIN_PATH}" "${reference}")
+          "${ISOMETRICMORPH_PLUGIN_PATH}" "${reference}" "${ISOMETRICMORPH_DATA_DIR}")
 set_tests_properties(MPI.SplitPoses PROPERTIES FIXTURES_REQUIRED mpi_reference RUN_SERIAL ON TIMEOUT 180)
 
 # Frames in parallel (Examples/frames_in_parallel.py): each rank computes its

@@ -52,7 +52,8 @@ if mode == "serial":
         """`whole` as a partitioned .pvtp of two pieces, for the split-poses
         test (the XML partitioned reader gives each rank a piece): each piece
         holds half of the cells (triangles or bones) and their points, the
-        first also the points on no cell, in reverse order so that gathering
+        first also a twentieth more (cells both pieces hold, to be taken
+        once) and the points on no cell, in reverse order so that gathering
         must map them. Inline binary data."""
         n = whole.GetNumberOfCells()
         cells = [[whole.GetCell(c).GetPointId(k) for k in range(whole.GetCell(c).GetNumberOfPoints())]
@@ -60,7 +61,7 @@ if mode == "serial":
         unused = numpy.setdiff1d(numpy.arange(whole.GetNumberOfPoints()), [i for c in cells for i in c])
         lines = whole.GetNumberOfLines() > 0
         pieces = []
-        for piece, (begin, end) in enumerate(((0, n // 2), (n // 2, n))):
+        for piece, (begin, end) in enumerate(((0, n // 2 + max(1, n // 20)), (n // 2, n))):
             used = [i for c in cells[begin:end] for i in c] + (list(unused) if piece == 0 else [])
             mine = numpy.unique(used)[::-1].astype(numpy.int64)
             local = numpy.full(whole.GetNumberOfPoints(), -1, dtype=numpy.int64)

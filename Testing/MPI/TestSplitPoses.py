@@ -3,10 +3,11 @@
 # Global Ids they are gathered whole: every output point equals the serial
 # output's point of the same global id, bit for bit, for the two-input
 # filter on the horse and on the walk skeleton (whose bones stay exact) and
-# every time step of the temporal one. Without global ids every
+# every time step of the temporal one; also a split source with a target
+# read whole on one rank, and double points asked for. Without global ids every
 # rank refuses them with a clear error and an empty output, and none hangs.
 # (RedistributeDataSet, the usual way to split: TestRedistributed.py.)
-#   mpiexec -n N pvbatch TestSplitPoses.py <plugin> <folder of the serial test's files>
+#   mpiexec -n N pvbatch TestSplitPoses.py <plugin> <folder of the serial test's files> <data>
 import os
 import sys
 
@@ -15,7 +16,7 @@ from paraview import servermanager
 from paraview.simple import *
 from paraview.vtk.util.numpy_support import vtk_to_numpy
 
-plugin, folder = sys.argv[1:3]
+plugin, folder, data = sys.argv[1:4]
 LoadPlugin(plugin, remote=True, ns=globals())
 
 
@@ -40,10 +41,23 @@ walk = IsometricMorph(Input=XMLPartitionedPolydataReader(FileName=[folder + "/wa
 frames = {"pair-0.5": (pair, 0.5), "walk-0.5": (walk, 0.5)}
 for time in play.TimestepValues:
     frames["series-%g" % time] = (play, time)
+# A split source with a target read whole by a serial reader (rank 0 alone,
+# no global ids needed): gathered all the same.
+frames["mixed pair-0.5"] = (IsometricMorph(Input=read([1], "-ids"), Target=PLYReader(
+    FileNames=[os.path.join(data, "horse-gallop-0020.ply")])), 0.5)
+# Asked for double points, split poses give double points (rounding to the
+# serial float output).
+frames["double pair-0.5"] = (IsometricMorph(Input=read([1], "-ids"), Target=read([20], "-ids"),
+                                            OutputPointsPrecision="Double"), 0.5)
 for name, (proxy, time) in sorted(frames.items()):
     proxy.UpdatePipeline(time)
     data = servermanager.Fetch(proxy)
     points = vtk_to_numpy(data.GetPoints().GetData())
+    if name.startswith("double"):
+        if points.dtype != numpy.float64:
+            failures.append("%s: %s points, not double" % (name, points.dtype))
+        points = points.astype(numpy.float32)
+    name = name.split(" ")[-1]
     ids = vtk_to_numpy(data.GetPointData().GetArray("GlobalPointIds"))
     serial = numpy.load(os.path.join(folder, name + ".npy"))
     if len(numpy.unique(ids)) != len(serial) or not numpy.array_equal(points, serial[ids]):
