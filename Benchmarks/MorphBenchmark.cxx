@@ -10,7 +10,7 @@
 //
 //   MorphBenchmark --mesh NAME SOURCE.ply TARGET.ply --method METHOD
 //                  [--frames 20] [--solver cholmod|ldlt] [--csv FILE]
-//                  [--iterations N] [--normal-weight W] [--timing-only]
+//                  [--iterations N] [--acceleration H] [--normal-weight W] [--timing-only]
 // METHOD: Linear, LeastSquares, Paper (ShapeSpace reconstructions),
 // DeformationGradient, Refined (the default morph; N and W its settings).
 #include "IsometricMorphCore.h"
@@ -112,6 +112,7 @@ int main(int argc, char* argv[])
   std::string mesh, sourceFile, targetFile, method = "LeastSquares", csv, solver;
   int frames = 20;
   int iterations = -1;       // Refined: -1 keeps the filter's default
+  int acceleration = -1;     // Refined: Anderson history, -1 keeps the filter's default
   double normalWeight = 0.0; // Refined: pull toward the SLERP normals
   bool timingOnly = false;
   for (int i = 1; i < argc; ++i)
@@ -138,6 +139,10 @@ int main(int argc, char* argv[])
     else if (a == "--iterations" && i + 1 < argc)
     {
       iterations = std::atoi(argv[++i]);
+    }
+    else if (a == "--acceleration" && i + 1 < argc)
+    {
+      acceleration = std::atoi(argv[++i]);
     }
     else if (a == "--normal-weight" && i + 1 < argc)
     {
@@ -214,6 +219,10 @@ int main(int argc, char* argv[])
     if (iterations >= 0)
     {
       morph->SetRefinementIterations(iterations);
+    }
+    if (acceleration >= 0)
+    {
+      morph->SetAccelerationHistory(acceleration);
     }
     morph->SetNormalWeight(normalWeight);
   }
@@ -293,6 +302,7 @@ int main(int argc, char* argv[])
 
   const std::string label = method == "Refined"
     ? method + "-N" + std::to_string(morph->GetRefinementIterations()) +
+      (morph->GetAccelerationHistory() > 0 ? "-AA" + std::to_string(morph->GetAccelerationHistory()) : "") +
       (normalWeight > 0 ? "-pull" : "")
     : method;
   std::printf("%-12s %-20s %8lld tris  setup %8.4f s (%5.2f normals)  frame %9.5f s (%5.2f normals)"
@@ -306,7 +316,7 @@ int main(int argc, char* argv[])
     std::ofstream out(csv, std::ios::app);
     if (fresh)
     {
-      out << "mesh,method,iterations,normal_weight,triangles,backend,solver,normals_s,setup_s,"
+      out << "mesh,method,iterations,acceleration,normal_weight,triangles,backend,solver,normals_s,setup_s,"
              "frame_s,peak_MB,q_ratio,endpoint_error";
       for (const char* t : { "0.25", "0.5", "0.75" })
       {
@@ -320,6 +330,7 @@ int main(int argc, char* argv[])
     }
     out << mesh << "," << method << ","
         << (method == "Refined" ? morph->GetRefinementIterations() : 0) << ","
+        << (method == "Refined" ? morph->GetAccelerationHistory() : 0) << ","
         << (method == "Refined" ? normalWeight : 0.0) << "," << triangles << "," << backend << ","
         << solverUsed << ","
         << normalsPass << "," << setup << "," << frame << "," << peak << "," << q << "," << endpoint;

@@ -25,9 +25,25 @@ import sys
 import parallel_frames
 
 METHODS = ["Linear", "LeastSquares", "DeformationGradient", "Paper", "Refined"]
-# The refined method's quality/time curve: iterations, and the soft normal pull.
-SWEEP = [(1, 0.0), (3, 0.0), (10, 0.0), (30, 0.0), (5, 0.1)]
-DEFAULT_ITERATIONS = 5
+# The refined method's quality/time curves: (iterations, Anderson history,
+# normal pull). History 0 is the plain local/global iteration; the product's
+# default (DEFAULT_ITERATIONS, DEFAULT_ACCELERATION) is measured with the
+# methods. Other histories at the default iterations show what they lose.
+PLAIN_SWEEP = [1, 3, 5, 10, 30, 100]
+ACCELERATED_SWEEP = [3, 5, 8, 15, 20, 30]
+SWEEP = ([(n, 0, 0.0) for n in PLAIN_SWEEP] + [(n, 5, 0.0) for n in ACCELERATED_SWEEP] +
+         [(11, 5, 0.1), (11, 2, 0.0), (11, 3, 0.0), (11, 8, 0.0)])
+DEFAULT_ITERATIONS = 11
+DEFAULT_ACCELERATION = 5
+# The best optimisation-based method we know, GOAST's NRIC (Sassen et al.
+# 2020: edge lengths and dihedral angles blended linearly, then Gauss-Newton),
+# as measured on this machine for issue 15: RMS edge error at t = 0.5, and
+# seconds per frame. A reference line, not a run of this benchmark.
+NRIC = {"horse": (0.0036, 12.0), "elephant": (0.0012, 234.0), "hand": (0.0020, 1.9), "cactus": (3.8e-5, 3.0)}
+# The best setting must be this many times faster than NRIC (30 on the cactus).
+NRIC_SPEEDUP = {"horse": 100, "elephant": 100, "hand": 100, "cactus": 30}
+BEST_ITERATIONS = 30
+QUICK_SWEEP = [(1, 0, 0.0), (30, 0, 0.0), (5, 5, 0.0), (11, 5, 0.1)]
 # Real pairs (source, target) under the shared data folder.
 REAL = [
     ("hand", "hand/hand-0.ply", "hand/hand-20.ply"),
@@ -61,13 +77,15 @@ def run(cmd, env=None, **kw):
 
 
 def measure(build, out_csv, mesh, source, target, method, frames, solver=None, iterations=None,
-            normal_weight=None):
+            normal_weight=None, acceleration=None):
     cmd = [os.path.join(build, "bin", "MorphBenchmark"), "--mesh", mesh, source, target,
            "--method", method, "--frames", str(frames), "--csv", out_csv]
     if solver:
         cmd += ["--solver", solver]
     if iterations is not None:
         cmd += ["--iterations", str(iterations)]
+    if acceleration is not None:
+        cmd += ["--acceleration", str(acceleration)]
     if normal_weight:
         cmd += ["--normal-weight", str(normal_weight)]
     run(cmd)
@@ -108,9 +126,11 @@ def median(values):
     return 0.5 * (v[(len(v) - 1) // 2] + v[len(v) // 2])
 
 
-def sweep(build, out_csv, mesh, source, target, frames):
-    for n, w in SWEEP:
-        measure(build, out_csv, mesh, source, target, "Refined", frames, iterations=n, normal_weight=w)
+def sweep(build, out_csv, mesh, source, target, frames, variants=SWEEP):
+    for n, h, w in variants:
+        # The slowest points need fewer frames for a stable median.
+        measure(build, out_csv, mesh, source, target, "Refined", frames if n < 100 else max(3, frames // 4),
+                iterations=n, normal_weight=w, acceleration=h)
 
 
 def subdivide_poses(levels, prefix, poses):
@@ -146,20 +166,24 @@ def read_rows(path):
             if not math.isfinite(number):
                 raise ValueError("%s row %d: %s is not finite (%s)" % (path, i + 1, key, value))
             row[key] = number
+        row.setdefault("acceleration", 0.0)  # results from before the acceleration were plain
     return rows
 
 
-def find(rows, mesh, method, solver=None, iterations=None, normal_weight=0.0):
+def find(rows, mesh, method, solver=None, iterations=None, normal_weight=0.0, acceleration=None):
     """The row of a mesh and method; Refined rows default to the product's
-    default (DEFAULT_ITERATIONS, no normal pull)."""
+    default (DEFAULT_ITERATIONS, DEFAULT_ACCELERATION, no normal pull)."""
     if method == "Refined" and iterations is None:
         iterations = DEFAULT_ITERATIONS
+    if method == "Refined" and acceleration is None:
+        acceleration = DEFAULT_ACCELERATION
     for r in rows:
         if r["mesh"] != mesh or r["method"] != method:
             continue
         if solver is not None and r["solver"] != solver:
             continue
-        if method == "Refined" and (r["iterations"] != iterations or r["normal_weight"] != normal_weight):
+        if method == "Refined" and (r["iterations"] != iterations or r["normal_weight"] != normal_weight or
+                                    r["acceleration"] != acceleration):
             continue
         if method != "Refined" and solver is None and r["solver"] == "ldlt":
             continue
@@ -170,7 +194,8 @@ def find(rows, mesh, method, solver=None, iterations=None, normal_weight=0.0):
 def variant_label(r):
     if r["method"] != "Refined":
         return r["method"]
-    return "Refined N=%d%s" % (r["iterations"], " pull %g" % r["normal_weight"] if r["normal_weight"] else "")
+    return "Refined N=%d %s%s" % (r["iterations"], "AA%d" % r["acceleration"] if r["acceleration"] else "plain",
+                                  " pull %g" % r["normal_weight"] if r["normal_weight"] else "")
 
 
 def fmt(x, digits=4):
@@ -232,30 +257,25 @@ def quality_sections(rows, meshes, real):
         lines.append("| %s | %s |" % (m, " | ".join(
             fmt(c["q_ratio"], 4) if c else "-" for c in (find(rows, m, meth) for meth in METHODS))))
 
-    # The refined method: every metric per pair, the sweep over iterations.
-    lines += ["", "## The refined morph (the default): iterations and the normal pull", "",
-              "Starting from the deformation-gradient frame (N = 0 is DeformationGradient with the",
-              "refinement's uniform weights), N as-rigid-as-possible iterations toward the triangles with",
-              "the interpolated lengths; \"pull 0.1\" adds the soft pull of each normal toward its SLERP.", "",
+    # The refined method: every metric per pair, the sweeps over iterations.
+    lines += ["", "## The refined morph (the default): iterations, acceleration, normal pull", "",
+              "From the deformation-gradient frame's triangles (N = 0 is DeformationGradient with the",
+              "refinement's uniform weights), N as-rigid-as-possible local/global iterations toward the",
+              "triangles with the interpolated lengths. \"AA5\" combines each step with the last 5 by Anderson",
+              "acceleration (with the safeguard that rejects a combination raising the energy); \"plain\" is the",
+              "classic iteration; \"pull 0.1\" adds the soft pull of each normal toward its SLERP. The default is",
+              "N = %d, AA%d." % (DEFAULT_ITERATIONS, DEFAULT_ACCELERATION), "",
               "| mesh | variant | RMS | 99th pct | max | Q/Q* | mean normal (deg) | area drift | volume drift | frame (ms) | frame / normals |",
               "|---|---|---|---|---|---|---|---|---|---|---|"]
     for m in meshes:
         refined = sorted((r for r in rows if r["mesh"] == m and r["method"] == "Refined"),
-                         key=lambda r: (r["normal_weight"], r["iterations"]))
+                         key=lambda r: (r["normal_weight"], r["acceleration"] != 0, r["acceleration"], r["iterations"]))
         for r in refined:
             lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
                 m, variant_label(r), fmt(r["rms_length@0.5"]), fmt(r["p99_length@0.5"]), fmt(r["max_length@0.5"]),
                 fmt(r["q_ratio"], 4), fmt(r["mean_normal_deg@0.5"]), fmt(r["area_drift@0.5"]),
                 fmt(r["volume_drift@0.5"]), fmt(1000 * r["frame_s"]), fmt(r["frame_s"] / r["normals_s"], 3)))
-    one, default = find(rows, "horse", "Refined", iterations=1), find(rows, "horse", "Refined")
-    ten = find(rows, "horse", "Refined", iterations=10)
-    if one and default and ten:
-        lines += ["", "The default is N = %d without the pull: on the horse it has %.2f times less RMS error" % (
-            DEFAULT_ITERATIONS, one["rms_length@0.5"] / default["rms_length@0.5"]),
-            "than N = 1, and N = 10 only %.2f times less again for %.1f times the frame time." % (
-            default["rms_length@0.5"] / ten["rms_length@0.5"], ten["frame_s"] / default["frame_s"]),
-            "The pull trades a little length accuracy for normals closer to their SLERP.", ""]
-
+    lines += convergence_section(rows, real)
     lines += ["", "## LeastSquares against DeformationGradient, metric by metric (t = 0.5)", "",
               "| mesh | metric | LeastSquares | DeformationGradient | better |", "|---|---|---|---|---|"]
     metrics = [("rms_length@0.5", "RMS edge-length error"), ("max_length@0.5", "max edge-length error"),
@@ -287,6 +307,60 @@ def quality_sections(rows, meshes, real):
         "one where the tree placement is accurate). Both are far more isometric than the linear blend.", ""]
 
     return lines
+
+def plain_at(rows, mesh, n):
+    return find(rows, mesh, "Refined", iterations=n, acceleration=0)
+
+
+def plain_normal_at(rows, mesh, error):
+    """The plain iteration's mean normal deviation at the RMS error `error`:
+    interpolated (in log error) between the plain points around it, or the
+    plain point nearest in error when none lies on its far side."""
+    pts = sorted((r["rms_length@0.5"], r["mean_normal_deg@0.5"]) for r in rows
+                 if r["mesh"] == mesh and r["method"] == "Refined" and r["acceleration"] == 0 and not r["normal_weight"])
+    if not pts:
+        return None
+    for (e0, n0), (e1, n1) in zip(pts, pts[1:]):
+        if e0 <= error <= e1 and e1 > e0:
+            w = (math.log(error) - math.log(e0)) / (math.log(e1) - math.log(e0))
+            return n0 + w * (n1 - n0)
+    return min(pts, key=lambda p: abs(math.log(p[0]) - math.log(error)))[1]
+
+
+def convergence_section(rows, real):
+    """Anderson-accelerated against plain iterations, per pair, with the
+    reference lines (plain N = 100, NRIC) and what the other histories lose."""
+    lines = ["", "## Convergence: accelerated against plain iterations", "",
+             "Per pair, RMS edge error at t = 0.5 and frame time for each iteration count N, plain and",
+             "accelerated (AA5); the plain N = 100 figure and NRIC's (GOAST, measured on this machine for",
+             "issue 15; not rerun here) are the reference lines of the plot `convergence.png`.", "",
+             "| mesh | N | plain RMS | plain frame (ms) | AA5 RMS | AA5 frame (ms) |", "|---|---|---|---|---|---|"]
+    for m in real:
+        counts = sorted({int(r["iterations"]) for r in rows if r["mesh"] == m and r["method"] == "Refined"
+                         and not r["normal_weight"] and r["acceleration"] in (0, DEFAULT_ACCELERATION)})
+        for n in counts:
+            p, a = plain_at(rows, m, n), find(rows, m, "Refined", iterations=n)
+            if not p and not a:
+                continue
+            lines.append("| %s | %d | %s | %s | %s | %s |" % (
+                m, n, fmt(p["rms_length@0.5"]) if p else "-", fmt(1000 * p["frame_s"]) if p else "-",
+                fmt(a["rms_length@0.5"]) if a else "-", fmt(1000 * a["frame_s"]) if a else "-"))
+        if m in NRIC:
+            lines.append("| %s | NRIC | %s | %s | | |" % (m, fmt(NRIC[m][0]), fmt(1000 * NRIC[m][1])))
+    # What the other histories give at the default iterations.
+    histories = sorted({int(r["acceleration"]) for r in rows if r["method"] == "Refined"
+                        and r["iterations"] == DEFAULT_ITERATIONS and not r["normal_weight"]})
+    if len(histories) > 1:
+        lines += ["", "Anderson history at N = %d (RMS error; frame in ms):" % DEFAULT_ITERATIONS, "",
+                  "| mesh | " + " | ".join("history %d" % h for h in histories) + " |",
+                  "|---|" + "---|" * len(histories)]
+        for m in real:
+            cells = []
+            for h in histories:
+                r = find(rows, m, "Refined", iterations=DEFAULT_ITERATIONS, acceleration=h)
+                cells.append("%s (%s)" % (fmt(r["rms_length@0.5"]), fmt(1000 * r["frame_s"])) if r else "-")
+            lines.append("| %s | %s |" % (m, " | ".join(cells)))
+    return lines + [""]
 
 
 def speed_sections(rows, meshes, rounds):
@@ -382,10 +456,31 @@ def target_section(rows, real, rounds):
                       ref[key] / min(ls[key], dg[key]), 1.0)
             check("%s Refined (Q/Q* - 1) / best of the two" % m,
                   (ref["q_ratio"] - 1) / max(1e-12, min(ls["q_ratio"], dg["q_ratio"]) - 1), 1.0)
-    for r in rows:
-        if r["mesh"] == big1 and r["method"] == "Refined":
-            bound = 4.0 if r["iterations"] == DEFAULT_ITERATIONS and not r["normal_weight"] else float("inf")
-            check("%s frame / normals pass at 338k" % variant_label(r), r["frame_s"] / r["normals_s"], bound)
+    # The default against the plain iteration: N = 30's error at most, at
+    # most twice the plain N = 5's frame time (the default before the
+    # acceleration), in the same run, at every size.
+    for m in real:
+        ref, p30, p5 = find(rows, m, "Refined"), plain_at(rows, m, 30), plain_at(rows, m, 5)
+        if ref and p30:
+            check("%s Refined (default) RMS / plain N = 30" % m, ref["rms_length@0.5"] / p30["rms_length@0.5"], 1.0)
+        if ref:
+            check("%s Refined (default) Q/Q*" % m, ref["q_ratio"], 1.015)
+    for m in sorted({r["mesh"] for r in rows}):
+        ref, p5 = find(rows, m, "Refined"), plain_at(rows, m, 5)
+        if ref and p5:
+            check("%s Refined (default) frame / plain N = 5 frame" % m, ref["frame_s"] / p5["frame_s"], 2.0)
+    # The best setting against NRIC: its error at most, 100 times faster (30 on the cactus).
+    for m, (error, seconds) in NRIC.items():
+        best = find(rows, m, "Refined", iterations=BEST_ITERATIONS)
+        if not best:
+            continue
+        check("%s Refined N = %d RMS / NRIC's" % (m, BEST_ITERATIONS), best["rms_length@0.5"] / error, 1.0)
+        check("%s Refined N = %d frame (s), bound NRIC's / %d" % (m, BEST_ITERATIONS, NRIC_SPEEDUP[m]),
+              best["frame_s"], seconds / NRIC_SPEEDUP[m])
+        normal = plain_normal_at(rows, m, best["rms_length@0.5"])
+        if normal:
+            check("%s Refined N = %d mean normal / plain's at the same error" % (m, BEST_ITERATIONS),
+                  best["mean_normal_deg@0.5"] / normal, 1.0)
     if checks:
         lines += ["", "## Targets", "", "| target | measured | bound | met |", "|---|---|---|---|"] + checks
 
@@ -426,7 +521,7 @@ def solver_section(rows):
 
 
 def draw_plots(rows, meshes, real, report_dir):
-    """frame_time.png (each method at its default), refinement_curve.png, errors.png."""
+    """frame_time.png (each method at its default), convergence.png, errors.png."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -436,7 +531,8 @@ def draw_plots(rows, meshes, real, report_dir):
     for meth in METHODS:
         pts = sorted((r["triangles"], r["frame_s"]) for r in rows
                      if r["method"] == meth and r["solver"] != "ldlt" and
-                     (meth != "Refined" or (r["iterations"] == DEFAULT_ITERATIONS and not r["normal_weight"])))
+                     (meth != "Refined" or (r["iterations"] == DEFAULT_ITERATIONS and not r["normal_weight"]
+                                            and r["acceleration"] == DEFAULT_ACCELERATION)))
         if pts:
             ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-", label=meth)
     pts = sorted({(r["triangles"], r["normals_s"]) for r in rows if r["method"] == "Linear"})
@@ -451,26 +547,38 @@ def draw_plots(rows, meshes, real, report_dir):
     fig.savefig(os.path.join(report_dir, "frame_time.png"), dpi=110)
     plt.close(fig)
 
-    # Quality against time for the refined morph.
-    fig, ax = plt.subplots(figsize=(6.5, 4.5))
-    for m in meshes:
-        pts = sorted((r["frame_s"] * 1000, r["rms_length@0.5"], r["iterations"]) for r in rows
-                     if r["mesh"] == m and r["method"] == "Refined" and not r["normal_weight"])
-        dg = find(rows, m, "DeformationGradient")
-        if dg:
-            pts = [(dg["frame_s"] * 1000, dg["rms_length@0.5"], 0)] + pts
-        if len(pts) > 1:
-            ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-", label=m)
-            for p in pts:
-                ax.annotate("%d" % p[2], (p[0], p[1]), fontsize=7, xytext=(3, 3), textcoords="offset points")
-    ax.set_xlabel("time per frame (ms)")
-    ax.set_ylabel("RMS edge-length error at t = 0.5")
-    ax.set_title("Refined morph: quality against time (labels: iterations)")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(report_dir, "refinement_curve.png"), dpi=110)
-    plt.close(fig)
+    # Quality against time for the refined morph, plain and accelerated, per pair.
+    shown = [m for m in real if any(r["mesh"] == m and r["method"] == "Refined" for r in rows)]
+    if shown:
+        cols = min(3, len(shown))
+        fig, axes = plt.subplots((len(shown) + cols - 1) // cols, cols, figsize=(4.3 * cols, 3.6 * ((len(shown) + cols - 1) // cols)),
+                                 squeeze=False)
+        for ax, m in zip(axes.flat, shown):
+            for h, style, name in ((0, "s--", "plain"), (DEFAULT_ACCELERATION, "o-", "AA%d" % DEFAULT_ACCELERATION)):
+                pts = sorted((r["frame_s"] * 1000, r["rms_length@0.5"], r["iterations"]) for r in rows
+                             if r["mesh"] == m and r["method"] == "Refined" and not r["normal_weight"]
+                             and r["acceleration"] == h)
+                if pts:
+                    ax.loglog([p[0] for p in pts], [p[1] for p in pts], style, label=name, markersize=4)
+                    for p in pts:
+                        ax.annotate("%d" % p[2], (p[0], p[1]), fontsize=7, xytext=(3, 3), textcoords="offset points")
+            hundred = plain_at(rows, m, 100)
+            if hundred:
+                ax.axhline(hundred["rms_length@0.5"], color="gray", lw=0.8, ls=":", label="plain N = 100")
+            if m in NRIC:
+                ax.axhline(NRIC[m][0], color="crimson", lw=0.8, ls="-.", label="NRIC error")
+                ax.plot([NRIC[m][1] * 1000], [NRIC[m][0]], "x", color="crimson", label="NRIC")
+            ax.set_title(m, fontsize=10)
+            ax.set_xlabel("time per frame (ms)", fontsize=8)
+            ax.set_ylabel("RMS edge error, t = 0.5", fontsize=8)
+            ax.grid(True, which="both", alpha=0.3)
+            ax.legend(fontsize=6)
+        for ax in list(axes.flat)[len(shown):]:
+            ax.axis("off")
+        fig.suptitle("Refined morph: quality against time (labels: iterations)", fontsize=10)
+        fig.tight_layout()
+        fig.savefig(os.path.join(report_dir, "convergence.png"), dpi=110)
+        plt.close(fig)
 
     fig, axes = plt.subplots(1, 3, figsize=(12, 4))
     for ax, (key, label) in zip(axes, [("rms_length@0.5", "RMS edge-length error (t = 0.5)"),
@@ -522,7 +630,7 @@ def write_report(rows, report_dir, command, rounds=None, parallel=None):
     draw_plots(rows, meshes, real, report_dir)
     lines += ["", "## Plots", "", "![Time per frame against size](frame_time.png)", "",
               "![Error metrics per method and mesh](errors.png)", "",
-              "![Quality against time of the refined morph](refinement_curve.png)", ""]
+              "![Quality against time of the refined morph, plain and accelerated](convergence.png)", ""]
     with open(os.path.join(report_dir, "REPORT.md"), "w") as f:
         f.write("\n".join(lines))
     print("wrote", os.path.join(report_dir, "REPORT.md"))
@@ -577,7 +685,8 @@ def main():
         for mesh, s, t in QUICK:
             for meth in METHODS:
                 measure(a.build, results, mesh, os.path.join(a.data, s), os.path.join(a.data, t), meth, 3)
-        sweep(a.build, results, "hand", os.path.join(a.data, "hand-0.ply"), os.path.join(a.data, "hand-20.ply"), 3)
+        sweep(a.build, results, "hand", os.path.join(a.data, "hand-0.ply"), os.path.join(a.data, "hand-20.ply"), 3,
+              QUICK_SWEEP)
         measure(a.build, results, "hand", os.path.join(a.data, "hand-0.ply"),
                 os.path.join(a.data, "hand-20.ply"), "LeastSquares", 3, solver="ldlt")
         # Two rounds on the two bundled pairs: only that the rounds run and parse.
@@ -596,6 +705,9 @@ def main():
                 measure(a.build, results, mesh, src, tgt, meth, 20)
             if mesh == "elephant-x1":
                 sweep(a.build, results, mesh, src, tgt, 20)
+            else:
+                # Today's plain N = 5, the yardstick of the default's cost, at every size.
+                sweep(a.build, results, mesh, src, tgt, 20, [(5, 0, 0.0)])
             measure(a.build, results, mesh, src, tgt, "LeastSquares", 20, solver="ldlt")
         scaling_rounds(a.build, scaling, *[(m, *subdivide(a.shared, a.out, m, levels))
                                            for m, levels in SUBDIVIDED], SCALING_ROUNDS, 20)

@@ -13,6 +13,8 @@ import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+from benchmark import DEFAULT_ACCELERATION, DEFAULT_ITERATIONS  # noqa: E402
 
 
 def main(results, work):
@@ -21,8 +23,8 @@ def main(results, work):
         rows = list(csv.DictReader(f))
     slowed = 0
     for r in rows:
-        if r["mesh"] == "elephant-x1" and r["method"] == "Refined" and r["iterations"] == "5" \
-                and float(r["normal_weight"]) == 0.0:
+        if r["mesh"] == "elephant-x1" and r["method"] == "Refined" and int(r["iterations"]) == DEFAULT_ITERATIONS \
+                and int(r.get("acceleration", 0)) == DEFAULT_ACCELERATION and float(r["normal_weight"]) == 0.0:
             r["frame_s"] = repr(10 * float(r["frame_s"]))
             slowed += 1
     if slowed != 1:
@@ -40,7 +42,7 @@ def main(results, work):
                            "--report", os.path.join(work, "report")], stdout=subprocess.PIPE,
                           stderr=subprocess.STDOUT, universal_newlines=True)
     print(done.stdout, end="")
-    named = "target missed: Refined N=5 frame / normals pass at 338k" in done.stdout
+    named = "target missed: elephant-x1 Refined (default) frame / plain N = 5 frame" in done.stdout
     print("the report exited with %d and %s the slowed target" % (done.returncode, "named" if named else "did not name"))
     return 0 if done.returncode == 1 and named else 1
 

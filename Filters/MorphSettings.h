@@ -51,6 +51,7 @@ MorphOptions MorphOptionsOf(Filter* filter)
   options.GradientWeighting = static_cast<PoissonWeights>(filter->GetStitchingWeights());
   options.CandidateBudget = static_cast<size_t>(filter->GetCandidateBudget());
   options.Refinement.Iterations = filter->GetRefinementIterations();
+  options.Refinement.AccelerationHistory = filter->GetAccelerationHistory();
   options.Refinement.NormalWeight = filter->GetNormalWeight();
   options.RootPoint = static_cast<long long>(filter->GetRootPoint());
   return options;
@@ -78,6 +79,7 @@ void PrintMorphSettings(Filter* filter, std::ostream& os, vtkIndent indent)
   os << indent << "Extrapolate: " << onOff(filter->GetExtrapolate()) << "\n";
   os << indent << "Method: " << name(MethodNames, 4, filter->GetMethod()) << "\n";
   os << indent << "RefinementIterations: " << filter->GetRefinementIterations() << "\n";
+  os << indent << "AccelerationHistory: " << filter->GetAccelerationHistory() << "\n";
   os << indent << "NormalWeight: " << filter->GetNormalWeight() << "\n";
   os << indent << "StitchingWeights: " << name(StitchingWeightNames, 3, filter->GetStitchingWeights()) << "\n";
   os << indent << "Reconstruction: " << name(ReconstructionNames, 2, filter->GetReconstruction()) << "\n";

@@ -197,12 +197,12 @@ int vtkIsometricMorph::RequestData(vtkInformation* vtkNotUsed(request),
   // nothing to do.
   const bool holdsSource = source && source->GetNumberOfElements(vtkDataObject::POINT) > 0;
   const bool holdsTarget = target && target->GetNumberOfElements(vtkDataObject::POINT) > 0;
-  const bool split = imorph::AnySplit(outInfo, { holdsSource, holdsTarget });
-  if (!split && source && target && !holdsSource && !holdsTarget && imorph::OnSeveralRanks(outInfo))
+  const bool gather = imorph::MustGather(outInfo, { holdsSource, holdsTarget });
+  if (!gather && source && target && !holdsSource && !holdsTarget && imorph::OnSeveralRanks(outInfo))
   {
     return 1;
   }
-  const std::string problem = split ? "" : RequestProblem(source, target, t);
+  const std::string problem = gather ? "" : RequestProblem(source, target, t);
   if (!problem.empty())
   {
     vtkErrorMacro(<< problem);
@@ -224,7 +224,7 @@ int vtkIsometricMorph::RequestData(vtkInformation* vtkNotUsed(request),
   try
   {
     imorph::MorphReport report;
-    if (split)
+    if (gather)
     {
       auto* sourcePiece = vtkPolyData::SafeDownCast(source);
       auto* targetPiece = vtkPolyData::SafeDownCast(target);
@@ -236,7 +236,7 @@ int vtkIsometricMorph::RequestData(vtkInformation* vtkNotUsed(request),
       const imorph::WholePose wholeTarget = imorph::GatherPose(targetPiece, PortName(1));
       vtkNew<vtkPolyData> whole;
       report = imorph::MorphDataObjects(wholeSource.Whole, wholeTarget.Whole, ask, whole);
-      imorph::ScatterFrame(whole, sourcePiece, wholeSource, vtkPolyData::SafeDownCast(output));
+      imorph::ScatterFrame(whole, sourcePiece, wholeSource, ask.Placement.Precision, vtkPolyData::SafeDownCast(output));
     }
     else
     {

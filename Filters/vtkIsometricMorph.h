@@ -244,11 +244,24 @@ public:
   ///@{
   /**
    * REFINED only: the number of refinement iterations (each one closed-form
-   * rotation fit per triangle and one back-substitution). Default 5, chosen
-   * from the benchmark's quality/time curve.
+   * rotation fit per triangle and one back-substitution). Default 11, chosen
+   * from the benchmark's quality/time curve: with the acceleration, as
+   * accurate as 30 plain iterations, at about twice the cost of 5.
    */
   vtkSetClampMacro(RefinementIterations, int, 0, 1000);
   vtkGetMacro(RefinementIterations, int);
+  ///@}
+
+  ///@{
+  /**
+   * REFINED only: how many past iterations the Anderson acceleration of the
+   * refinement combines. Default 5; 0 runs the plain local/global
+   * iterations, which need several times more iterations for the same
+   * accuracy (see the benchmark report). An accelerated step that raises the
+   * energy is replaced by the plain one, so the energy never rises.
+   */
+  vtkSetClampMacro(AccelerationHistory, int, 0, 20);
+  vtkGetMacro(AccelerationHistory, int);
   ///@}
 
   ///@{
@@ -335,7 +348,8 @@ protected:
   bool InterpolateRigidMotion = true;
   bool Extrapolate = false;
   int Method = REFINED;
-  int RefinementIterations = 5;
+  int RefinementIterations = 11;
+  int AccelerationHistory = 5;
   double NormalWeight = 0.0;
   int Reconstruction = LEAST_SQUARES;
   int ArcWeights = DIHEDRAL_CHANGE;

@@ -336,8 +336,8 @@ int vtkIsometricTemporalInterpolator::Execute(vtkInformation*,
   {
     held.push_back(input->GetNumberOfElements(vtkDataObject::POINT) > 0);
   }
-  const bool split = imorph::AnySplit(outInfo, held);
-  if (!split && imorph::OnSeveralRanks(outInfo) && std::find(held.begin(), held.end(), true) == held.end())
+  const bool gather = imorph::MustGather(outInfo, held);
+  if (!gather && imorph::OnSeveralRanks(outInfo) && std::find(held.begin(), held.end(), true) == held.end())
   {
     output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), time);
     return 1;
@@ -346,7 +346,7 @@ int vtkIsometricTemporalInterpolator::Execute(vtkInformation*,
   std::vector<vtkSmartPointer<vtkDataObject>> poses = inputs;
   try
   {
-    if (split)
+    if (gather)
     {
       for (size_t i = 0; i < inputs.size(); ++i)
       {
@@ -398,10 +398,11 @@ int vtkIsometricTemporalInterpolator::Execute(vtkInformation*,
       };
       vtkNew<vtkPolyData> whole;
       const imorph::MorphReport report =
-        imorph::MorphDataObjects(poses[at], poses[at + 1], ask, split ? whole.Get() : output);
-      if (split)
+        imorph::MorphDataObjects(poses[at], poses[at + 1], ask, gather ? whole.Get() : output);
+      if (gather)
       {
-        imorph::ScatterFrame(whole, vtkPolyData::SafeDownCast(inputs[at]), wholes[at], vtkPolyData::SafeDownCast(output));
+        imorph::ScatterFrame(whole, vtkPolyData::SafeDownCast(inputs[at]), wholes[at], placement.Precision,
+          vtkPolyData::SafeDownCast(output));
       }
       in.Setups += report.Setups;
       warnings = report.Warnings;

@@ -148,6 +148,8 @@ public:
   vtkGetMacro(Method, int);
   vtkSetClampMacro(RefinementIterations, int, 0, 1000);
   vtkGetMacro(RefinementIterations, int);
+  vtkSetClampMacro(AccelerationHistory, int, 0, 20);
+  vtkGetMacro(AccelerationHistory, int);
   vtkSetClampMacro(NormalWeight, double, 0.0, 10.0);
   vtkGetMacro(NormalWeight, double);
   vtkSetClampMacro(
@@ -184,7 +186,8 @@ protected:
   bool Alignment = true;
   bool Extrapolate = false;
   int Method = vtkIsometricMorph::REFINED;
-  int RefinementIterations = 5;
+  int RefinementIterations = 11;
+  int AccelerationHistory = 5;
   double NormalWeight = 0.0;
   int Reconstruction = vtkIsometricMorph::LEAST_SQUARES;
   int ArcWeights = vtkIsometricMorph::DIHEDRAL_CHANGE;

@@ -28,7 +28,7 @@
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="RefinementIterations" command="SetRefinementIterations"
-                         number_of_elements="1" default_values="5">
+                         number_of_elements="1" default_values="11">
         <IntRangeDomain name="range" min="0" max="1000"/>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
@@ -36,8 +36,25 @@
         </Hints>
         <Documentation>
           Refined only: iterations of the refinement (each one rotation fit
-          per triangle and one solve). More is more isometric and slower; 5
-          balances the two (see the benchmark report's quality/time curve).
+          per triangle and one solve). More is more isometric and slower; 11
+          balances the two (see the benchmark report's quality/time curve):
+          about as isometric as 30 plain iterations at the cost of 10. Use
+          30 for the most isometric frames at about three times the cost.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="AccelerationHistory" command="SetAccelerationHistory"
+                         number_of_elements="1" default_values="5" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="20"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="Method" value="3"/>
+        </Hints>
+        <Documentation>
+          Refined only: how many past iterations the Anderson acceleration
+          combines (default 5). 0 runs the plain local/global iterations,
+          which need several times more iterations for the same accuracy.
+          An accelerated step that raises the energy is replaced by the
+          plain one, so the energy never rises.
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="NormalWeight" command="SetNormalWeight"
@@ -267,6 +284,7 @@
       <PropertyGroup label="Morph">
         <Property name="Method"/>
         <Property name="RefinementIterations"/>
+        <Property name="AccelerationHistory"/>
         <Property name="NormalWeight"/>
         <Property name="Reconstruction"/>
         <Property name="StitchingWeights"/>
@@ -402,6 +420,7 @@
       <PropertyGroup label="Morph">
         <Property name="Method"/>
         <Property name="RefinementIterations"/>
+        <Property name="AccelerationHistory"/>
         <Property name="NormalWeight"/>
         <Property name="Reconstruction"/>
         <Property name="StitchingWeights"/>

@@ -2,6 +2,7 @@
 # object library, so the VTK module embeds it and the core tests link it
 # without VTK.
 add_library(IsometricMorphCore OBJECT
+  AndersonAcceleration.cxx
   CandidateSet.cxx
   DeformationGradient.cxx
   DeformationGradientMethod.cxx

@@ -168,6 +168,12 @@ void DeformationGradientMorph::Setup(
 
 void DeformationGradientMorph::Evaluate(const MeshTopology& topo, double t, Points& x) const
 {
+  this->Stitching->StitchEdges(topo, this->FrameEdges(topo, t), x);
+  this->MoveCentroidsOntoLinearPath(t, x);
+}
+
+const Points& DeformationGradientMorph::FrameEdges(const MeshTopology& topo, double t) const
+{
   const int m = static_cast<int>(topo.Cells.size());
   Points& edges = this->EdgeBuffer;
   edges.resize(3, 3 * m);
@@ -184,8 +190,7 @@ void DeformationGradientMorph::Evaluate(const MeshTopology& topo, double t, Poin
       }
     }
   });
-  this->Stitching->StitchEdges(topo, edges, x);
-  this->MoveCentroidsOntoLinearPath(t, x);
+  return edges;
 }
 
 void DeformationGradientMorph::MoveCentroidsOntoLinearPath(double t, Points& x) const

@@ -29,6 +29,10 @@ public:
   /// caller has it already; the pinned points start there).
   void Evaluate(const MeshTopology& topo, double t, Points& x) const;
 
+  /// The frame's triangles before they are stitched: column 3g + k is edge k
+  /// of triangle g, rotated by R(t) (valid until the next call).
+  const Points& FrameEdges(const MeshTopology& topo, double t) const;
+
   /// The factorised Poisson system, for further solves on the same mesh
   /// (the isometric refinement).
   const LeastSquaresStitching& Stitcher() const { return *this->Stitching; }

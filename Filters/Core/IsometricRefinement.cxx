@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "IsometricRefinement.h"
 
+#include "AndersonAcceleration.h"
 #include "ParallelBlocks.h"
 #include "Slerp.h"
 
@@ -8,83 +9,161 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace imorph
 {
 namespace
 {
-// The iterations; `place` puts the pieces where they belong after each solve.
-template <typename Place>
-void Refine(const MeshTopology& topo, const DeformationGradientMorph& start, const Eigen::VectorXd& lengths,
-  const Points& normals, const RefinementOptions& options, Points& x, Place&& place)
+// The local step: into `edges` each triangle's target edges turned by its
+// best rotation onto its current edges currentOf(g, k) (edge k of triangle
+// g); returns the energy with those rotations, sum over triangles g and
+// edges k of |current_k - R_g T_k|^2.
+template <typename CurrentOf>
+double LocalStep(const MeshTopology& topo, const Eigen::VectorXd& lengths, const Points& normals,
+  const RefinementOptions& options, const CurrentOf& currentOf, Points& edges, Eigen::VectorXd& energy)
 {
   const int m = static_cast<int>(topo.Cells.size());
-  const int threads = options.Threads;
   const bool pull = options.NormalWeight > 0.0 && normals.cols() == m;
+  ForEachBlock(m, options.Threads, [&](int begin, int end) {
+    for (int g = begin; g < end; ++g)
+    {
+      const auto& te = topo.TriangleEdges[g];
+      // Target: the planar triangle with the interpolated lengths, first
+      // point at the origin, first edge along x.
+      const double l0 = lengths[te[0]], l1 = lengths[te[1]], l2 = lengths[te[2]];
+      const double px = l0 > 0.0 ? (l0 * l0 + l2 * l2 - l1 * l1) / (2.0 * l0) : 0.0;
+      const double py = std::sqrt(std::max(0.0, l2 * l2 - px * px));
+      const Eigen::Vector2d target[3] = { { l0, 0.0 }, { px - l0, py }, { -px, -py } };
+      const Vec3 current[3] = { currentOf(g, 0), currentOf(g, 1), currentOf(g, 2) };
+      // The plane of the fit: the current triangle's, pulled toward the
+      // interpolated normal when asked.
+      const Vec3 nc = current[0].cross(-current[2]);
+      Vec3 n = pull ? UnitOr(nc, normals.col(g)) : UnitOrPerpendicular(nc, current[0]);
+      if (pull)
+      {
+        n = UnitOr(n + options.NormalWeight * normals.col(g), n);
+      }
+      const Vec3 u = UnitOrPerpendicular(current[0] - current[0].dot(n) * n, n);
+      const Vec3 v = n.cross(u);
+      // 2D Procrustes in that plane: the angle maximising sum c_k . R T_k.
+      double cosSum = 0.0, sinSum = 0.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        const double cx = current[k].dot(u), cy = current[k].dot(v);
+        cosSum += target[k].x() * cx + target[k].y() * cy;
+        sinSum += target[k].x() * cy - target[k].y() * cx;
+      }
+      // Sums of squared lengths: far from overflow, so no std::hypot (its
+      // care for the extremes costs time in the innermost loop).
+      const double r = std::sqrt(cosSum * cosSum + sinSum * sinSum);
+      const double co = r > 0.0 ? cosSum / r : 1.0, si = r > 0.0 ? sinSum / r : 0.0;
+      double e = 0.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        const double ex = co * target[k].x() - si * target[k].y();
+        const double ey = si * target[k].x() + co * target[k].y();
+        edges.col(3 * g + k) = ex * u + ey * v;
+        e += (current[k] - edges.col(3 * g + k)).squaredNorm();
+      }
+      energy[g] = e;
+    }
+  });
+  return energy.sum(); // one fixed order, whatever the threads
+}
+
+// The local step on the edges of the points x.
+double LocalStepAt(const MeshTopology& topo, const Eigen::VectorXd& lengths, const Points& normals,
+  const RefinementOptions& options, const Points& x, Points& edges, Eigen::VectorXd& energy)
+{
+  return LocalStep(topo, lengths, normals, options,
+    [&](int g, int k) {
+      const Triangle& c = topo.Cells[g];
+      return Vec3(x.col(c[(k + 1) % 3]) - x.col(c[k]));
+    },
+    edges, energy);
+}
+
+// The iterations; `place` puts the pieces where they belong after each
+// solve. With acceleration, each step's image is combined with the previous
+// ones (AndersonAcceleration); a combination that raises the energy above
+// the last accepted iterate's is rejected for the plain image it replaced
+// (the safeguard), so the energy never rises. The last step is always plain.
+template <typename Place>
+RefinementReport Refine(const MeshTopology& topo, const DeformationGradientMorph& start,
+  const Eigen::VectorXd& lengths, const Points& normals, const RefinementOptions& options, const Points* soup,
+  Points& x, Place&& place)
+{
+  const int m = static_cast<int>(topo.Cells.size());
+  RefinementReport report;
   Points edges(3, 3 * m);
+  Eigen::VectorXd energy(m);
+  const bool accelerate = options.AccelerationHistory > 0;
+  AndersonAcceleration anderson(options.AccelerationHistory);
+  Points plain;
+  bool accelerated = false; // whether x is a combination, not a plain image
+  double accepted = std::numeric_limits<double>::infinity();
   for (int iteration = 0; iteration < options.Iterations; ++iteration)
   {
-    ForEachBlock(m, threads, [&](int begin, int end) {
-      for (int g = begin; g < end; ++g)
-      {
-        const Triangle& c = topo.Cells[g];
-        const auto& te = topo.TriangleEdges[g];
-        // Target: the planar triangle with the interpolated lengths, first
-        // point at the origin, first edge along x.
-        const double l0 = lengths[te[0]], l1 = lengths[te[1]], l2 = lengths[te[2]];
-        const double px = l0 > 0.0 ? (l0 * l0 + l2 * l2 - l1 * l1) / (2.0 * l0) : 0.0;
-        const double py = std::sqrt(std::max(0.0, l2 * l2 - px * px));
-        const Eigen::Vector2d target[3] = { { l0, 0.0 }, { px - l0, py }, { -px, -py } };
-        const Vec3 current[3] = { x.col(c[1]) - x.col(c[0]), x.col(c[2]) - x.col(c[1]),
-          x.col(c[0]) - x.col(c[2]) };
-        // The plane of the fit: the current triangle's, pulled toward the
-        // interpolated normal when asked.
-        const Vec3 nc = current[0].cross(-current[2]);
-        Vec3 n = pull ? UnitOr(nc, normals.col(g)) : UnitOrPerpendicular(nc, current[0]);
-        if (pull)
-        {
-          n = UnitOr(n + options.NormalWeight * normals.col(g), n);
-        }
-        const Vec3 u = UnitOrPerpendicular(current[0] - current[0].dot(n) * n, n);
-        const Vec3 v = n.cross(u);
-        // 2D Procrustes in that plane: the angle maximising sum c_k . R T_k.
-        double cosSum = 0.0, sinSum = 0.0;
-        for (int k = 0; k < 3; ++k)
-        {
-          const double cx = current[k].dot(u), cy = current[k].dot(v);
-          cosSum += target[k].x() * cx + target[k].y() * cy;
-          sinSum += target[k].x() * cy - target[k].y() * cx;
-        }
-        // Sums of squared lengths: far from overflow, so no std::hypot (its
-        // care for the extremes costs time in the innermost loop).
-        const double r = std::sqrt(cosSum * cosSum + sinSum * sinSum);
-        const double co = r > 0.0 ? cosSum / r : 1.0, si = r > 0.0 ? sinSum / r : 0.0;
-        for (int k = 0; k < 3; ++k)
-        {
-          const double ex = co * target[k].x() - si * target[k].y();
-          const double ey = si * target[k].x() + co * target[k].y();
-          edges.col(3 * g + k) = ex * u + ey * v;
-        }
-      }
-    });
-    start.Stitcher().StitchEdges(topo, edges, x);
-    place(x);
+    double e = iteration == 0 && soup
+      ? LocalStep(topo, lengths, normals, options, [soup](int g, int k) { return Vec3(soup->col(3 * g + k)); },
+          edges, energy)
+      : LocalStepAt(topo, lengths, normals, options, x, edges, energy);
+    if (accelerated && e > accepted)
+    {
+      x = plain;
+      anderson.Restart();
+      e = LocalStepAt(topo, lengths, normals, options, x, edges, energy);
+      ++report.RejectedSteps;
+    }
+    accepted = e;
+    if (!(iteration == 0 && soup)) // the soup's energy is not that of points
+    {
+      report.Energies.push_back(e);
+    }
+    Points g = x;
+    start.Stitcher().StitchEdges(topo, edges, g);
+    place(g);
+    accelerated = accelerate && iteration + 1 < options.Iterations && !(iteration == 0 && soup);
+    if (accelerated)
+    {
+      plain = g;
+      anderson.Accelerate(x, g);
+    }
+    x = std::move(g);
   }
+  report.StartEnergy = report.Energies.empty() ? 0.0 : report.Energies.front();
+  report.Energy = report.Energies.empty() ? 0.0 : report.Energies.back();
+  return report;
 }
 }
 
-void RefineTowardShapeSpace(const MeshTopology& topo, const DeformationGradientMorph& start,
+RefinementReport RefineTowardShapeSpace(const MeshTopology& topo, const DeformationGradientMorph& start,
   const Eigen::VectorXd& lengths, const Points& normals, double t, const RefinementOptions& options,
   Points& x)
 {
-  Refine(topo, start, lengths, normals, options, x, [&](Points& y) { start.MoveCentroidsOntoLinearPath(t, y); });
+  return Refine(topo, start, lengths, normals, options, nullptr, x,
+    [&](Points& y) { start.MoveCentroidsOntoLinearPath(t, y); });
 }
 
-void RefineKeepingCentroids(const MeshTopology& topo, const DeformationGradientMorph& start,
+RefinementReport RefineFromDeformationGradient(const MeshTopology& topo, const DeformationGradientMorph& start,
+  const Eigen::VectorXd& lengths, const Points& normals, double t, const RefinementOptions& options, Points& x)
+{
+  if (options.Iterations <= 0)
+  {
+    start.Evaluate(topo, t, x);
+    return {};
+  }
+  const Points& soup = start.FrameEdges(topo, t);
+  return Refine(topo, start, lengths, normals, options, &soup, x,
+    [&](Points& y) { start.MoveCentroidsOntoLinearPath(t, y); });
+}
+
+RefinementReport RefineKeepingCentroids(const MeshTopology& topo, const DeformationGradientMorph& start,
   const Eigen::VectorXd& lengths, const RefinementOptions& options, Points& x)
 {
   const Points centroids = start.CentroidsOf(x);
-  Refine(topo, start, lengths, Points(), options, x, [&](Points& y) { start.MoveCentroidsTo(centroids, y); });
+  return Refine(topo, start, lengths, Points(), options, nullptr, x, [&](Points& y) { start.MoveCentroidsTo(centroids, y); });
 }
 }

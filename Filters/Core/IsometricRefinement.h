@@ -7,7 +7,9 @@
 // triangle's current edges are planar, so the 3D fit is the plane's frame
 // and a 2D Procrustes angle); optionally the plane is pulled toward the
 // SLERP of the triangle's normals. Global: one back-substitution of the
-// factorised Poisson system, then the centroids on their linear path. At
+// factorised Poisson system, then the centroids on their linear path. The
+// steps are Anderson-accelerated, with a safeguard that keeps the energy
+// from rising (Refine in the .cxx). At
 // t = 0 and t = 1 every iteration is a fixed point; nothing depends on
 // previously computed frames.
 #ifndef imorph_IsometricRefinement_h
@@ -15,11 +17,18 @@
 
 #include "DeformationGradient.h"
 
+#include <vector>
+
 namespace imorph
 {
 struct RefinementOptions
 {
-  int Iterations = 5;
+  /// Global solves (each after one local step). 11 accelerated ones reach
+  /// the error of 30 plain ones (the benchmark report).
+  int Iterations = 11;
+  /// Past steps the Anderson acceleration combines (0: plain local/global
+  /// iterations, as in the classic as-rigid-as-possible solver).
+  int AccelerationHistory = 5;
   /// Weight of the pull of each triangle's plane toward the SLERP of its
   /// normals (0: none).
   double NormalWeight = 0.0;
@@ -31,16 +40,37 @@ struct RefinementOptions
   PoissonWeights PoissonWeighting = PoissonWeights::Uniform;
 };
 
+/// What the iterations did: the energy (sum over triangles and edges of the
+/// squared distance of each edge to its target turned by the best rotation)
+/// at the start and at the last step's start (the output's is at most that),
+/// and the accelerated steps the safeguard rejected because they raised it.
+struct RefinementReport
+{
+  double StartEnergy = 0.0, Energy = 0.0;
+  int RejectedSteps = 0;
+  /// The energy at each step's start from points (not the first step from
+  /// the deformation gradient's unstitched triangles), after the safeguard:
+  /// never rising.
+  std::vector<double> Energies;
+};
+
 /// Refines x in place. `lengths`: interpolated length of every edge at t;
 /// `normals`: the SLERP of the normals at t (used only with a normal weight).
-void RefineTowardShapeSpace(const MeshTopology& topo, const DeformationGradientMorph& start,
+RefinementReport RefineTowardShapeSpace(const MeshTopology& topo, const DeformationGradientMorph& start,
   const Eigen::VectorXd& lengths, const Points& normals, double t, const RefinementOptions& options,
   Points& x);
+
+/// The same from the deformation gradient's frame at t: x holds the linear
+/// blend on entry (the anchored points start there), and the first local
+/// step fits the frame's triangles before they are stitched, which saves
+/// the frame's own solve. With no iterations, x is that frame.
+RefinementReport RefineFromDeformationGradient(const MeshTopology& topo, const DeformationGradientMorph& start,
+  const Eigen::VectorXd& lengths, const Points& normals, double t, const RefinementOptions& options, Points& x);
 
 /// The same iterations from any x toward `lengths` (no normal pull), each
 /// piece keeping the centroid it has in x: for starts that are not this
 /// pair's own morph, such as a spline through keyframes in their places.
-void RefineKeepingCentroids(const MeshTopology& topo, const DeformationGradientMorph& start,
+RefinementReport RefineKeepingCentroids(const MeshTopology& topo, const DeformationGradientMorph& start,
   const Eigen::VectorXd& lengths, const RefinementOptions& options, Points& x);
 }
 

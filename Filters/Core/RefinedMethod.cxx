@@ -28,19 +28,26 @@ void RefinedMethod::Evaluate(double t, MorphFrame& frame, const ProgressCallback
   const ShapeSpacePoint& s = this->Options.NormalWeight > 0.0 || this->FromShapeSpace
     ? this->Encoded.At(t)
     : this->Encoded.LengthsAt(t);
+  RefinementReport report;
   if (this->FromShapeSpace)
   {
     this->Placement.Place(s, this->Soup);
     this->Stitching->StitchCopies(*this->Topology, this->Soup.Copies, frame.Positions);
     frame.Statistics.emplace_back("ClampedPlacements", this->Soup.ClampedTriangles);
+    ReportProgress(progress, 0.4);
+    report = RefineTowardShapeSpace(
+      *this->Topology, this->Gradient, s.Lengths, s.Normals, t, this->Options, frame.Positions);
   }
   else
   {
-    this->Gradient.Evaluate(*this->Topology, t, frame.Positions); // starts from the linear blend
-    frame.Statistics.emplace_back("ClampedPlacements", 0.0);     // no triangle is placed
+    frame.Statistics.emplace_back("ClampedPlacements", 0.0); // no triangle is placed
+    ReportProgress(progress, 0.4);
+    // frame.Positions holds the linear blend, where the anchored points start.
+    report = RefineFromDeformationGradient(
+      *this->Topology, this->Gradient, s.Lengths, s.Normals, t, this->Options, frame.Positions);
   }
-  ReportProgress(progress, 0.4);
-  RefineTowardShapeSpace(*this->Topology, this->Gradient, s.Lengths, s.Normals, t, this->Options, frame.Positions);
+  frame.Statistics.emplace_back("RefinementEnergy", report.Energy);
+  frame.Statistics.emplace_back("RejectedAcceleratedSteps", report.RejectedSteps);
 }
 
 void RefinedMethod::PullToward(const Eigen::VectorXd& lengths, Points& x) const

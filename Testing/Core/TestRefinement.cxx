@@ -9,13 +9,22 @@ using namespace imorph;
 
 namespace
 {
-MorphOptions Refined(int iterations, double normalWeight = 0.0)
+MorphOptions Refined(int iterations, double normalWeight = 0.0, int history = RefinementOptions().AccelerationHistory)
 {
   MorphOptions options;
   options.MorphMethod = Method::Refined;
   options.Refinement.Iterations = iterations;
   options.Refinement.NormalWeight = normalWeight;
+  options.Refinement.AccelerationHistory = history;
   return options;
+}
+
+double RmsAtHalf(const PlyMesh& a, const PlyMesh& b, const MorphOptions& options)
+{
+  IsometricMorphCore core;
+  core.Setup(a.X, b.X, a.Cells, options);
+  return MeasureFrame(core.Topology(), core.Source(), core.AlignedTarget(), core.Evaluate(0.5).Positions, 0.5)
+    .RelativeRmsLengthError;
 }
 }
 
@@ -69,6 +78,53 @@ int main()
     test::Check(rms < previous, "cactus: error decreases at N = " + std::to_string(n) + " (" +
         test::Num(rms) + " after " + test::Num(previous) + ")");
     previous = rms;
+  }
+
+  // The default (accelerated) iterations reach the error of 30 plain ones:
+  // asserted against the plain run and as an absolute bound just above the
+  // error measured when it was set (horse 0.003402, cactus 5.431e-5).
+  {
+    const RefinementOptions defaults;
+    for (const auto& [name, a, b, bound] :
+      { std::make_tuple("horse", &horse, &gallop, 0.00342), std::make_tuple("cactus", &cactus0, &cactus1, 5.5e-5) })
+    {
+      const double accelerated = RmsAtHalf(*a, *b, Refined(defaults.Iterations));
+      const double plain = RmsAtHalf(*a, *b, Refined(30, 0.0, 0));
+      std::cout << name << ": default " << accelerated << ", 30 plain iterations " << plain << "\n";
+      test::CheckAtMost(accelerated, plain, std::string(name) + ": default error / plain N = 30's");
+      test::CheckAtMost(accelerated, bound, std::string(name) + ": default error");
+    }
+  }
+
+  // The safeguard: on the hand, 30 accelerated iterations meet combinations
+  // that raise the energy; each is rejected for the plain step, so the
+  // energy at every step's start never rises.
+  {
+    const PlyMesh hand0 = ReadPly(test::DataFile("hand-0.ply"));
+    const PlyMesh hand1 = ReadPly(test::DataFile("hand-20.ply"));
+    IsometricMorphCore pair;
+    pair.Setup(hand0.X, hand1.X, hand0.Cells, Refined(0));
+    const Eigen::VectorXd l0 = EdgeLengths(pair.Topology(), pair.Source());
+    const Eigen::VectorXd l1 = EdgeLengths(pair.Topology(), pair.AlignedTarget());
+    DeformationGradientMorph start;
+    start.Setup(pair.Topology(), pair.Source(), pair.AlignedTarget(), PoissonWeights::Uniform);
+    RefinementOptions refine;
+    refine.Iterations = 30;
+    Points x = 0.5 * (pair.Source() + pair.AlignedTarget());
+    const RefinementReport report =
+      RefineFromDeformationGradient(pair.Topology(), start, 0.5 * (l0 + l1), Points(), 0.5, refine, x);
+    std::cout << "hand, 30 accelerated iterations: " << report.RejectedSteps << " steps rejected\n";
+    test::Check(report.RejectedSteps >= 1, "hand: the safeguard rejects at least one accelerated step");
+    bool falling = true;
+    for (size_t k = 1; k < report.Energies.size(); ++k)
+    {
+      if (report.Energies[k] > report.Energies[k - 1])
+      {
+        std::cout << "  step " << k << ": energy " << report.Energies[k] << " after " << report.Energies[k - 1] << "\n";
+        falling = false;
+      }
+    }
+    test::Check(falling && report.Energies.size() == 29, "hand: the energy never rises over the 29 steps from points");
   }
 
   // Determinism: t = 0.5 is the same whatever came before, and whatever the

@@ -25,6 +25,7 @@ FLOORS = [
     ("geometry and solvers", {
         "MeshTopology": "edges, dual arcs, pieces",
         "Slerp": "SLERP of directions",
+        "AndersonAcceleration": "Anderson acceleration of a fixed-point iteration",
         "RigidAlignment": "Kabsch alignment",
         "SupernodalSolve": "back-substitution on CHOLMOD's factor",
         "TrianglePlacement": "one triangle from two points and lengths",

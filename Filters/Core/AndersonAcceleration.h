@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Anderson acceleration of a fixed-point iteration x <- G(x) (Walker and Ni
+// 2011; for local/global geometry solvers, Peng, Deng, Zhang and Liu,
+// "Anderson Acceleration for Geometry Optimization and Physics Simulation",
+// SIGGRAPH 2018). From the last few iterates and their images it takes the
+// affine combination of the images whose residual G(x) - x is least, which
+// removes much of the slow, smooth error that plain local/global steps leave.
+// The combination's coefficients sum to one, so quantities every iterate
+// shares (the pieces' centroids) are kept. Every sum runs in a fixed order:
+// the result never depends on the thread count.
+#ifndef imorph_AndersonAcceleration_h
+#define imorph_AndersonAcceleration_h
+
+#include "MeshTypes.h"
+
+namespace imorph
+{
+class AndersonAcceleration
+{
+public:
+  /// `history`: how many past residual differences the combination uses.
+  explicit AndersonAcceleration(int history);
+
+  /// Given an iterate x and its image g = G(x), replaces g by the
+  /// accelerated next iterate. The first call (and the first after Restart)
+  /// leaves g as it is.
+  void Accelerate(const Points& x, Points& g);
+
+  /// Forgets the history (after a rejected step).
+  void Restart();
+
+private:
+  int History;
+  int Count = 0; // differences stored
+  int Next = 0;  // column of the next one
+  bool HavePrevious = false;
+  // The previous residual and image, flattened; the differences of the last
+  // History steps as columns (one pass over memory per product), with their
+  // Gram matrix and their products with the current residual kept up to
+  // date instead of recomputed.
+  Eigen::VectorXd PreviousResidual, PreviousImage;
+  Eigen::MatrixXd ResidualChanges, ImageChanges;
+  Eigen::MatrixXd Gram;
+  Eigen::VectorXd WithResidual;
+};
+}
+
+#endif
