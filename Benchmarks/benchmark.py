@@ -423,10 +423,10 @@ def target_section(rows, real, rounds):
 
     def check(label, value, bound):
         if value is not None:
-            checks.append("| %s | %s | %s | %s |" % (label, fmt(value, 3), fmt(bound, 3),
+            checks.append("| %s | %s | %s | %s |" % (label, fmt(value, 4), fmt(bound, 4),
                                                     "yes" if value <= bound else "**no**"))
             if not value <= bound:
-                missed.append("%s: %s, bound %s" % (label, fmt(value, 3), fmt(bound, 3)))
+                missed.append("%s: %s, bound %s" % (label, fmt(value, 4), fmt(bound, 4)))
 
     dg1 = find(rows, big1, "DeformationGradient")
     if rounds:
