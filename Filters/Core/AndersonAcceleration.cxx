@@ -19,6 +19,11 @@ void AndersonAcceleration::Restart()
   this->HavePrevious = false;
 }
 
+void AndersonAcceleration::LastImage(Points& into) const
+{
+  into = Eigen::Map<const Points>(this->PreviousImage.data(), 3, this->PreviousImage.size() / 3);
+}
+
 void AndersonAcceleration::Accelerate(const Points& x, Points& g)
 {
   const Eigen::Index size = g.size();

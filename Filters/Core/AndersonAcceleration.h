@@ -26,6 +26,10 @@ public:
   /// leaves g as it is.
   void Accelerate(const Points& x, Points& g);
 
+  /// The image g given to the last Accelerate, as it was before the
+  /// combination replaced it (the plain step to fall back on).
+  void LastImage(Points& into) const;
+
   /// Forgets the history (after a rejected step).
   void Restart();
 

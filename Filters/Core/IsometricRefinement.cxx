@@ -101,40 +101,37 @@ RefinementReport Refine(const MeshTopology& topo, const DeformationGradientMorph
   Eigen::VectorXd energy(m);
   const bool accelerate = options.AccelerationHistory > 0;
   AndersonAcceleration anderson(options.AccelerationHistory);
-  Points plain;
   bool accelerated = false; // whether x is a combination, not a plain image
   double accepted = std::numeric_limits<double>::infinity();
   for (int iteration = 0; iteration < options.Iterations; ++iteration)
   {
-    double e = iteration == 0 && soup
+    const bool fromSoup = iteration == 0 && soup;
+    double e = fromSoup
       ? LocalStep(topo, lengths, normals, options, [soup](int g, int k) { return Vec3(soup->col(3 * g + k)); },
           edges, energy)
       : LocalStepAt(topo, lengths, normals, options, x, edges, energy);
     if (accelerated && e > accepted)
     {
-      x = plain;
+      anderson.LastImage(x); // the plain image the combination replaced
       anderson.Restart();
       e = LocalStepAt(topo, lengths, normals, options, x, edges, energy);
       ++report.RejectedSteps;
     }
     accepted = e;
-    if (!(iteration == 0 && soup)) // the soup's energy is not that of points
+    if (!fromSoup) // the soup's energy is not that of points
     {
       report.Energies.push_back(e);
     }
     Points g = x;
     start.Stitcher().StitchEdges(topo, edges, g);
     place(g);
-    accelerated = accelerate && iteration + 1 < options.Iterations && !(iteration == 0 && soup);
+    accelerated = accelerate && iteration + 1 < options.Iterations && !fromSoup;
     if (accelerated)
     {
-      plain = g;
       anderson.Accelerate(x, g);
     }
     x = std::move(g);
   }
-  report.StartEnergy = report.Energies.empty() ? 0.0 : report.Energies.front();
-  report.Energy = report.Energies.empty() ? 0.0 : report.Energies.back();
   return report;
 }
 }

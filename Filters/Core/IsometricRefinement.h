@@ -42,16 +42,17 @@ struct RefinementOptions
 
 /// What the iterations did: the energy (sum over triangles and edges of the
 /// squared distance of each edge to its target turned by the best rotation)
-/// at the start and at the last step's start (the output's is at most that),
-/// and the accelerated steps the safeguard rejected because they raised it.
+/// at each step's start from points (not the first step from the
+/// deformation gradient's unstitched triangles), after the safeguard: never
+/// rising; and the accelerated steps the safeguard rejected because they
+/// raised it.
 struct RefinementReport
 {
-  double StartEnergy = 0.0, Energy = 0.0;
-  int RejectedSteps = 0;
-  /// The energy at each step's start from points (not the first step from
-  /// the deformation gradient's unstitched triangles), after the safeguard:
-  /// never rising.
   std::vector<double> Energies;
+  int RejectedSteps = 0;
+
+  /// The energy at the last step's start (the output's is at most that).
+  double FinalEnergy() const { return this->Energies.empty() ? 0.0 : this->Energies.back(); }
 };
 
 /// Refines x in place. `lengths`: interpolated length of every edge at t;

@@ -46,7 +46,7 @@ void RefinedMethod::Evaluate(double t, MorphFrame& frame, const ProgressCallback
     report = RefineFromDeformationGradient(
       *this->Topology, this->Gradient, s.Lengths, s.Normals, t, this->Options, frame.Positions);
   }
-  frame.Statistics.emplace_back("RefinementEnergy", report.Energy);
+  frame.Statistics.emplace_back("RefinementEnergy", report.FinalEnergy());
   frame.Statistics.emplace_back("RejectedAcceleratedSteps", report.RejectedSteps);
 }
 
