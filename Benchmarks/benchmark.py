@@ -460,7 +460,7 @@ def target_section(rows, real, rounds):
     # most twice the plain N = 5's frame time (the default before the
     # acceleration), in the same run, at every size.
     for m in real:
-        ref, p30, p5 = find(rows, m, "Refined"), plain_at(rows, m, 30), plain_at(rows, m, 5)
+        ref, p30 = find(rows, m, "Refined"), plain_at(rows, m, 30)
         if ref and p30:
             check("%s Refined (default) RMS / plain N = 30" % m, ref["rms_length@0.5"] / p30["rms_length@0.5"], 1.0)
         if ref:

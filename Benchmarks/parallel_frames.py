@@ -8,6 +8,7 @@ import csv
 import math
 import os
 import re
+from statistics import median
 import subprocess
 
 FIELDS = ["ranks", "threads", "frames", "setups", "seconds", "fps"]
@@ -78,10 +79,6 @@ def read(path):
 
 def section(rows, cores):
     """The report's section: median frames per second per setup."""
-    def median(v):
-        v = sorted(v)
-        return 0.5 * (v[(len(v) - 1) // 2] + v[len(v) // 2])
-
     lines = ["", "## Frames in parallel", "",
              "`mpiexec -n N pvbatch --symmetric Examples/frames_in_parallel.py`: the elephant's four poses",
              "(reference, 1, 2, 3), each Loop-subdivided once (338,552 triangles), played by the Isometric",

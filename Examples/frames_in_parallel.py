@@ -54,9 +54,10 @@ for step in range(begin, end):
     filter_here.UpdateTimeStep(times[step], 0, 1)
     frame = filter_here.GetOutputDataObject(0)
     polydata = frame.IsA("vtkPolyData")
+    ext = "vtp" if polydata else "vtm"
     writer = vtkXMLPolyDataWriter() if polydata else vtkXMLMultiBlockDataWriter()
     writer.SetInputData(frame)
-    writer.SetFileName(os.path.join(a.out, "frame_%04d.%s" % (step, "vtp" if polydata else "vtm")))
+    writer.SetFileName(os.path.join(a.out, "frame_%04d.%s" % (step, ext)))
     writer.SetDataModeToBinary()  # inline: Debian 12's expat cannot read appended data back
     writer.SetCompressorTypeToZLib()
     writer.Write()
@@ -70,8 +71,7 @@ controller.AllReduce(mine, setups, vtkCommunicator.SUM_OP)
 print("rank %d: frames %d to %d in %.2f s, %d segment setups" % (
     rank, begin, end - 1, mine.GetValue(0), mine.GetValue(1)), flush=True)
 
-if rank == 0:
-    ext = "vtp" if frame.IsA("vtkPolyData") else "vtm"
+if rank == 0:  # its share is never empty, so ext is its frames' kind
     with open(os.path.join(a.out, "frames.pvd"), "w") as pvd:
         pvd.write('<?xml version="1.0"?>\n<VTKFile type="Collection" version="0.1">\n  <Collection>\n')
         for step, t in enumerate(times):

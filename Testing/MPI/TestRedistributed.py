@@ -19,6 +19,8 @@ from paraview import servermanager
 from paraview.simple import *
 from paraview.vtk.util.numpy_support import vtk_to_numpy
 
+from by_id import equal_by_id
+
 plugin, data, folder, mode = sys.argv[1:5]
 LoadPlugin(plugin, remote=True, ns=globals())
 ranks = servermanager.ActiveConnection.GetNumberOfDataPartitions()
@@ -117,7 +119,7 @@ for name, (proxy, time) in sorted(frames.items()):
         serial = numpy.load(path)
         if value.dtype != serial.dtype:
             failures.append("%s: %s are %s, not %s as serially" % (name, what, value.dtype, serial.dtype))
-        if len(numpy.unique(by)) != len(serial) or not numpy.array_equal(value, serial[by]):
+        if not equal_by_id(value, by, serial):
             failures.append("%s: %s differ from the serial output" % (name, what))
     if mode == "serial":
         continue

@@ -16,6 +16,8 @@ from paraview import servermanager
 from paraview.simple import *
 from paraview.vtk.util.numpy_support import vtk_to_numpy
 
+from by_id import equal_by_id
+
 plugin, folder, data = sys.argv[1:4]
 LoadPlugin(plugin, remote=True, ns=globals())
 
@@ -51,20 +53,19 @@ frames["double pair-0.5"] = (IsometricMorph(Input=read([1], "-ids"), Target=read
                                             OutputPointsPrecision="Double"), 0.5)
 for name, (proxy, time) in sorted(frames.items()):
     proxy.UpdatePipeline(time)
-    data = servermanager.Fetch(proxy)
-    points = vtk_to_numpy(data.GetPoints().GetData())
+    output = servermanager.Fetch(proxy)
+    points = vtk_to_numpy(output.GetPoints().GetData())
     if name.startswith("double"):
         if points.dtype != numpy.float64:
             failures.append("%s: %s points, not double" % (name, points.dtype))
         points = points.astype(numpy.float32)
     name = name.split(" ")[-1]
-    ids = vtk_to_numpy(data.GetPointData().GetArray("GlobalPointIds"))
-    serial = numpy.load(os.path.join(folder, name + ".npy"))
-    if len(numpy.unique(ids)) != len(serial) or not numpy.array_equal(points, serial[ids]):
+    ids = vtk_to_numpy(output.GetPointData().GetArray("GlobalPointIds"))
+    if not equal_by_id(points, ids, numpy.load(os.path.join(folder, name + ".npy"))):
         failures.append("%s differs from the serial output" % name)
     if name.startswith("walk"):
         # Every bone keeps its interpolated length: the skeleton morph is exact.
-        worst = vtk_to_numpy(data.GetCellData().GetArray("EdgeLengthDeviation")).max()
+        worst = vtk_to_numpy(output.GetCellData().GetArray("EdgeLengthDeviation")).max()
         if not worst < 1e-9:
             failures.append("the split skeleton's bones deviate by %g" % worst)
 for f in failures:
