@@ -78,6 +78,12 @@ paraview_plugin_build(
   ADD_INSTALL_RPATHS ON
   AUTOLOAD IsometricMorph)
 
+# The motion-capture clip the tests and the demo read, kept compressed in
+# Data/ (the BVH text is 3.5 times larger): unpacked into the build tree.
+file(ARCHIVE_EXTRACT INPUT "${CMAKE_CURRENT_SOURCE_DIR}/Data/walk-bvh.tar.xz"
+  DESTINATION "${PROJECT_BINARY_DIR}/Data")
+set(ISOMETRICMORPH_BVH_FILE "${PROJECT_BINARY_DIR}/Data/walk.bvh")
+
 # Where the built plugin lives, for the tests.
 set(ISOMETRICMORPH_PLUGIN_PATH "$<TARGET_FILE:IsometricMorph>")
 

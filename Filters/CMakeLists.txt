@@ -1,5 +1,6 @@
-# The VTK module: vtkIsometricMorph, a thin adapter over the core in Core/.
+# The VTK module: the filters and the BVH reader, thin adapters over the core in Core/.
 set(classes
+  vtkBVHReader
   vtkIsometricMorph
   vtkIsometricTemporalInterpolator)
 

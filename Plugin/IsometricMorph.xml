@@ -439,4 +439,75 @@
       </Hints>
     </SourceProxy>
   </ProxyGroup>
+  <ProxyGroup name="sources">
+    <SourceProxy name="BVHReader" class="vtkBVHReader" label="BVH Motion Capture Reader">
+      <Documentation
+        long_help="Read a BVH motion-capture clip as a skeleton, one time step per frame."
+        short_help="Read BVH motion capture.">
+        Reads the Biovision Hierarchy (.bvh) files that CMU, Mixamo,
+        Bandai-Namco and most motion-capture tools export. The output is a
+        skeleton: one point per joint and end site, in the order the
+        HIERARCHY lists them, and one line per (parent, child) pair, with
+        point arrays JointName, Depth, Parent and JointId (global ids) and
+        field data FrameTime and Frame. Each frame is a time step, at the
+        file's Frame Time spacing; a time gives the frame at or before it,
+        by forward kinematics (Euler rotations in the order the channels
+        list them). Apply Isometric Temporal Interpolator to resample the
+        clip with every bone keeping its length. A bad file is refused with
+        an error naming its line.
+      </Documentation>
+      <StringVectorProperty name="FileName"
+                            command="SetFileName"
+                            number_of_elements="1"
+                            animateable="0"
+                            panel_visibility="never">
+        <FileListDomain name="files"/>
+        <Documentation>The .bvh file.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="TimestepValues"
+                            repeatable="1"
+                            information_only="1">
+        <TimeStepsInformationHelper/>
+        <Documentation>The time of each frame read.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Scale"
+                            command="SetScale"
+                            number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="1e-6" max="1e6"/>
+        <Documentation>
+          Factor on every position: 0.01 reads a clip in centimetres in
+          metres.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="FrameStride"
+                         command="SetFrameStride"
+                         number_of_elements="1"
+                         default_values="1">
+        <IntRangeDomain name="range" min="1" max="1000000"/>
+        <Documentation>
+          Every FrameStride-th frame, from frame 0, becomes a time step; the
+          times stay the frames' own, so the clip keeps its duration.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RestPose"
+                         command="SetRestPose"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="None (the motion)"/>
+          <Entry value="1" text="Frame 0"/>
+          <Entry value="2" text="Zero pose"/>
+        </EnumerationDomain>
+        <Documentation>
+          None: the motion, one time step per frame. Frame 0 or Zero pose
+          (every channel zero: the offsets alone, usually a T-pose): that
+          one pose, without time steps, for example as a morph's source.
+        </Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="bvh" file_description="BVH Motion Capture Files"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
 </ServerManagerConfiguration>

@@ -31,7 +31,8 @@ isometricmorph_add_checked_test(NAME Filter.SettingsAgree EXPECT "settings: [0-9
   COMMAND "${SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/Layers/check_settings.py"
     "${PROJECT_SOURCE_DIR}/Plugin/IsometricMorph.xml"
     "IsometricMorph=${PROJECT_SOURCE_DIR}/Filters/vtkIsometricMorph.h,${PROJECT_SOURCE_DIR}/Filters/vtkIsometricMorph.cxx,${PROJECT_SOURCE_DIR}/Filters/MorphSettings.h"
-    "IsometricTemporalInterpolator=${PROJECT_SOURCE_DIR}/Filters/vtkIsometricTemporalInterpolator.h,${PROJECT_SOURCE_DIR}/Filters/vtkIsometricTemporalInterpolator.cxx,${PROJECT_SOURCE_DIR}/Filters/MorphSettings.h")
+    "IsometricTemporalInterpolator=${PROJECT_SOURCE_DIR}/Filters/vtkIsometricTemporalInterpolator.h,${PROJECT_SOURCE_DIR}/Filters/vtkIsometricTemporalInterpolator.cxx,${PROJECT_SOURCE_DIR}/Filters/MorphSettings.h"
+    "BVHReader=${PROJECT_SOURCE_DIR}/Filters/vtkBVHReader.h,${PROJECT_SOURCE_DIR}/Filters/vtkBVHReader.cxx")
 
 add_subdirectory(Cxx)
 add_subdirectory(Python)

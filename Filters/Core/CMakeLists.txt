@@ -3,6 +3,7 @@
 # without VTK.
 add_library(IsometricMorphCore OBJECT
   AndersonAcceleration.cxx
+  BVHMotion.cxx
   CandidateSet.cxx
   DeformationGradient.cxx
   DeformationGradientMethod.cxx

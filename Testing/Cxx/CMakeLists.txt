@@ -17,6 +17,17 @@ foreach (test IN LISTS vtk_tests)
   add_test(NAME Filter.${test} COMMAND ${test})
 endforeach ()
 
+# The BVH reader on the bundled walk clip, and on bad files it writes.
+add_executable(TestBVHReader TestBVHReader.cxx)
+target_link_libraries(TestBVHReader PRIVATE
+  IsometricMorph::IsometricMorphFilters VTK::IOXML VTK::FiltersCore VTK::FiltersGeneral VTK::CommonTransforms
+  VTK::CommonExecutionModel VTK::CommonDataModel VTK::IOPLY)
+target_include_directories(TestBVHReader PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Core")
+target_compile_definitions(TestBVHReader PRIVATE ISOMETRICMORPH_DATA_DIR="${ISOMETRICMORPH_DATA_DIR}")
+vtk_module_autoinit(TARGETS TestBVHReader MODULES VTK::IOXML)
+add_test(NAME Filter.TestBVHReader COMMAND TestBVHReader "${ISOMETRICMORPH_BVH_FILE}"
+  WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+
 # The filter fuzzer: random poses, hazards and settings through the pipeline.
 add_executable(FuzzFilter FuzzFilter.cxx)
 target_link_libraries(FuzzFilter PRIVATE

@@ -26,6 +26,7 @@ FLOORS = [
         "MeshTopology": "edges, dual arcs, pieces",
         "Slerp": "SLERP of directions",
         "AndersonAcceleration": "Anderson acceleration of a fixed-point iteration",
+        "BVHMotion": "a BVH clip: hierarchy, frames, forward kinematics",
         "RigidAlignment": "Kabsch alignment",
         "SupernodalSolve": "back-substitution on CHOLMOD's factor",
         "TrianglePlacement": "one triangle from two points and lengths",

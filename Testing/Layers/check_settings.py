@@ -31,8 +31,9 @@ def number(text, names):
 
 def check_proxy(proxy, header, sources, names, problems):
     clamps = {m[0]: (number(m[1], names), number(m[2], names)) for m in
-              re.findall(r"vtkSetClampMacro\(\s*(\w+),\s*\w+,\s*(-?[\w.:]+),\s*(-?[\w.:]+)\)", header)}
+              re.findall(r"vtkSetClampMacro\(\s*(\w+),\s*\w+,\s*(-?[\w.:+-]+),\s*(-?[\w.:+-]+)\)", header)}
     plain = set(re.findall(r"vtkSetMacro\((\w+),", header))
+    strings = set(re.findall(r"vtkSetStringMacro\((\w+)\)", header))
     printed = set(re.findall(r'os << indent << "(\w+): "', sources))
     checked = 0
     for prop in proxy.iter():
@@ -47,6 +48,8 @@ def check_proxy(proxy, header, sources, names, problems):
         rng = rng if rng is not None else prop.find("DoubleRangeDomain")
         enum = prop.find("EnumerationDomain")
         if key in plain and prop.find("BooleanDomain") is not None:
+            continue
+        if key in strings and prop.tag == "StringVectorProperty":
             continue
         if key not in clamps:
             problems.append("%s has no vtkSetClampMacro in the header" % name)

@@ -1,5 +1,6 @@
 # pvpython tests of the plugin, where this ParaView has pvpython.
 set(python_tests Python.TestPluginTime Python.TestPluginImage Python.mismatch-is-caught Python.TestTemporalSeries
+  Python.TestBVHResample Demo.demo_mocap
   Demo.demo_render
   Demo.demo_skeleton Demo.demo_sequence Example.MorphSequence)
 if (NOT TARGET ParaView::pvpython)
@@ -41,6 +42,12 @@ isometricmorph_add_checked_test(NAME Python.TestTemporalSeries
           -T "${python_image_dir}" --threshold 0.05)
 # It renders while fetching 41 steps, the longest GL session of the tests: run it alone.
 set_tests_properties(Python.TestTemporalSeries PROPERTIES LABELS image RUN_SERIAL ON)
+
+# A motion-capture clip opened by extension and resampled 4x: every bone
+# exact over the 4253 steps, the linear blend's not.
+isometricmorph_add_checked_test(NAME Python.TestBVHResample EXPECT "4253 resampled steps, every bone exact"
+  COMMAND "${PVPYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestBVHResample.py"
+          "${ISOMETRICMORPH_PLUGIN_PATH}" "${ISOMETRICMORPH_BVH_FILE}")
 
 # The demo's renderers (./run.sh demo), so the demo cannot silently break.
 set(demo_render_done "rendered 5 frames into")

@@ -1,0 +1,230 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkBVHReader.h"
+
+#include "BVHMotion.h"
+
+#include "vtkCellArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
+#include "vtkFieldData.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkBVHReader);
+
+// The clip as last read, and what it was read from.
+struct vtkBVHReader::Internals
+{
+  std::unique_ptr<imorph::BVHMotion> Motion;
+  std::string ReadFrom;
+  vtkMTimeType ReadAt = 0; // the reader's MTime then
+  /// The frame of each time step (NO_REST_POSE).
+  std::vector<int> StepFrames;
+};
+
+//------------------------------------------------------------------------------
+vtkBVHReader::vtkBVHReader()
+  : Internal(new Internals)
+{
+  this->SetNumberOfInputPorts(0);
+}
+
+//------------------------------------------------------------------------------
+vtkBVHReader::~vtkBVHReader()
+{
+  this->SetFileName(nullptr);
+}
+
+//------------------------------------------------------------------------------
+int vtkBVHReader::GetNumberOfFrames() const
+{
+  return this->Internal->Motion ? this->Internal->Motion->NumberOfFrames() : 0;
+}
+
+//------------------------------------------------------------------------------
+double vtkBVHReader::GetFrameTime() const
+{
+  return this->Internal->Motion ? this->Internal->Motion->FrameTime() : 0.0;
+}
+
+//------------------------------------------------------------------------------
+bool vtkBVHReader::ReadMotion()
+{
+  Internals& in = *this->Internal;
+  const std::string name = this->FileName ? this->FileName : "";
+  if (in.Motion && in.ReadFrom == name && in.ReadAt == this->GetMTime())
+  {
+    return true;
+  }
+  in.Motion.reset();
+  in.ReadFrom = name;
+  in.ReadAt = this->GetMTime();
+  if (name.empty())
+  {
+    vtkErrorMacro(<< "No FileName: give the .bvh file to read.");
+    return false;
+  }
+  std::ifstream file(name, std::ios::binary);
+  if (!file)
+  {
+    vtkErrorMacro(<< name << ": cannot open the file.");
+    return false;
+  }
+  try
+  {
+    in.Motion = std::make_unique<imorph::BVHMotion>(imorph::BVHMotion::Read(file, name));
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+int vtkBVHReader::RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+  outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+  // Every piece but 0 is empty: the skeleton is small, and one rank holding
+  // it whole is what the morphs' parallel paths expect.
+  outInfo->Set(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST(), 1);
+  Internals& in = *this->Internal;
+  in.StepFrames.clear();
+  if (!this->ReadMotion())
+  {
+    return 0;
+  }
+  const imorph::BVHMotion& motion = *in.Motion;
+  if (this->RestPose != NO_REST_POSE || motion.NumberOfFrames() == 0)
+  {
+    return 1;
+  }
+  std::vector<double> times;
+  for (int f = 0; f < motion.NumberOfFrames(); f += this->FrameStride)
+  {
+    in.StepFrames.push_back(f);
+    times.push_back(f * motion.FrameTime());
+    if (f > motion.NumberOfFrames() - this->FrameStride)
+    {
+      break; // f + stride would overflow past the clip
+    }
+  }
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), times.data(), static_cast<int>(times.size()));
+  const double range[2] = { times.front(), times.back() };
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkBVHReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkPolyData* output = vtkPolyData::GetData(outInfo);
+  output->Initialize();
+  Internals& in = *this->Internal;
+  if (!in.Motion)
+  {
+    return 0; // RequestInformation gave the error
+  }
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) &&
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) > 0)
+  {
+    return 1;
+  }
+  const imorph::BVHMotion& motion = *in.Motion;
+
+  // The frame: the time step at or before the requested time.
+  int frame = this->RestPose == FIRST_FRAME && motion.NumberOfFrames() > 0 ? 0 : -1;
+  if (!in.StepFrames.empty())
+  {
+    size_t step = 0;
+    if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+    {
+      const double t = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+      // A tolerance of a millionth of a frame, so that a time computed as
+      // f * FrameTime elsewhere lands on frame f.
+      const double spacing = this->FrameStride * motion.FrameTime();
+      const double k = std::floor(t / spacing + 1e-6);
+      step = k <= 0.0 ? 0 : static_cast<size_t>(std::min(k, static_cast<double>(in.StepFrames.size() - 1)));
+    }
+    frame = in.StepFrames[step];
+    output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), frame * motion.FrameTime());
+  }
+  const imorph::Points x = frame >= 0 ? motion.Pose(frame, this->Scale) : motion.ZeroPose(this->Scale);
+
+  const std::vector<imorph::BVHJoint>& joints = motion.Joints();
+  const vtkIdType n = static_cast<vtkIdType>(joints.size());
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  vtkNew<vtkStringArray> names;
+  names->SetName("JointName");
+  names->SetNumberOfValues(n);
+  vtkNew<vtkIntArray> depth;
+  depth->SetName("Depth");
+  depth->SetNumberOfValues(n);
+  vtkNew<vtkIntArray> parent;
+  parent->SetName("Parent");
+  parent->SetNumberOfValues(n);
+  vtkNew<vtkIdTypeArray> ids;
+  ids->SetName("JointId");
+  ids->SetNumberOfValues(n);
+  vtkNew<vtkCellArray> lines;
+  for (vtkIdType j = 0; j < n; ++j)
+  {
+    points->SetPoint(j, x(0, j), x(1, j), x(2, j));
+    names->SetValue(j, joints[j].Name);
+    depth->SetValue(j, joints[j].Depth);
+    parent->SetValue(j, joints[j].Parent);
+    ids->SetValue(j, j);
+    if (joints[j].Parent >= 0)
+    {
+      const vtkIdType bone[2] = { joints[j].Parent, j };
+      lines->InsertNextCell(2, bone);
+    }
+  }
+  output->SetPoints(points);
+  output->SetLines(lines);
+  output->GetPointData()->AddArray(names);
+  output->GetPointData()->AddArray(depth);
+  output->GetPointData()->AddArray(parent);
+  output->GetPointData()->SetGlobalIds(ids);
+  vtkNew<vtkDoubleArray> frameTime;
+  frameTime->SetName("FrameTime");
+  frameTime->InsertNextValue(motion.FrameTime());
+  output->GetFieldData()->AddArray(frameTime);
+  vtkNew<vtkIntArray> shown;
+  shown->SetName("Frame");
+  shown->InsertNextValue(frame);
+  output->GetFieldData()->AddArray(shown);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkBVHReader::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "Scale: " << this->Scale << "\n";
+  os << indent << "FrameStride: " << this->FrameStride << "\n";
+  os << indent << "RestPose: "
+     << (this->RestPose == FIRST_FRAME ? "frame 0" : this->RestPose == ZERO_POSE ? "zero pose" : "none (the motion)")
+     << "\n";
+}
