@@ -76,6 +76,8 @@ demo() {
   xvfb pvpython Examples/demo_skeleton.py "$(plugin)" Data "$out"
   echo "== keyframe series: the horse gallop keyframes played isometrically beside the linear blend (pvpython)"
   xvfb pvpython Examples/demo_sequence.py "$(plugin)" Data "$out"
+  echo "== motion capture: walk.bvh read by the BVH reader, resampled 4x, bone lengths beside the linear blend's"
+  xvfb pvpython Examples/demo_mocap.py "$(plugin)" "$BUILD/Data/walk.bvh" "$out"
   echo "== the same keyframes resampled 10x by the C++ example"
   "$BUILD/bin/MorphSequence" "$out/keyframes.pvd" "$out/sequence" 10
   echo "== metrics (Documentation/metrics.md), shape space vs linear blend (and the other methods, the default Refined last)"

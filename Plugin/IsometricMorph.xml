@@ -440,7 +440,7 @@
     </SourceProxy>
   </ProxyGroup>
   <ProxyGroup name="sources">
-    <SourceProxy name="BVHReader" class="vtkBVHReader" label="BVH Motion Capture Reader">
+    <SourceProxy name="BVHReader" class="vtkBVHReader" label="BVH Reader">
       <Documentation
         long_help="Read a BVH motion-capture clip as a skeleton, one time step per frame."
         short_help="Read BVH motion capture.">

@@ -20,6 +20,14 @@ target_include_directories(FuzzCore PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Core")
 isometricmorph_add_checked_test(NAME Core.FuzzCore EXPECT "defects refused naming the defect, 0 failures"
   COMMAND "$<TARGET_FILE:FuzzCore>" 2000 7)
 
+# The BVH parser's fuzzer: random clips read, planted defects refused by
+# name and line, mangled clips read or refused naming a line.
+add_executable(FuzzBVH Fuzz/FuzzBVH.cxx)
+target_link_libraries(FuzzBVH PRIVATE IsometricMorphCore)
+target_include_directories(FuzzBVH PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Core")
+isometricmorph_add_checked_test(NAME Core.FuzzBVH EXPECT "refused naming the defect and its line, .*, 0 failures"
+  COMMAND "$<TARGET_FILE:FuzzBVH>" 3000 7)
+
 # The core's include layers (no include a floor up), and their picture current.
 isometricmorph_add_checked_test(NAME Core.IncludeLayers EXPECT "include layers: [0-9]+ files, [0-9]+ includes, 0 problems"
   COMMAND "${SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/Layers/check_layers.py"

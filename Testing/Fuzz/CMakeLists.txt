@@ -26,6 +26,12 @@ target_include_directories(FuzzCore PRIVATE "${root}/Testing/Core")
 isometricmorph_add_checked_test(NAME Sanitize.FuzzCore EXPECT "defects refused naming the defect, 0 failures"
   COMMAND "$<TARGET_FILE:FuzzCore>" 4000 1)
 
+add_executable(FuzzBVH FuzzBVH.cxx)
+target_link_libraries(FuzzBVH PRIVATE IsometricMorphCore)
+target_include_directories(FuzzBVH PRIVATE "${root}/Testing/Core")
+isometricmorph_add_checked_test(NAME Sanitize.FuzzBVH EXPECT "refused naming the defect and its line, .*, 0 failures"
+  COMMAND "$<TARGET_FILE:FuzzBVH>" 5000 1)
+
 set(sanitized_tests ${ISOMETRICMORPH_CORE_TESTS})
 list(REMOVE_ITEM sanitized_tests TestRealDataQuality) # minutes under the sanitizers; the main build runs it
 foreach (test IN LISTS sanitized_tests)

@@ -2,7 +2,8 @@
 # ParaView's test utility (Qt testing), which compares the render view with
 # the baseline at the end.
 if (NOT TARGET ParaView::paraview)
-  foreach (test IN ITEMS GUI.TestGUIMorph GUI.mismatch-is-caught GUI.TestGUISequence GUI.sequence-mismatch-is-caught)
+  foreach (test IN ITEMS GUI.TestGUIMorph GUI.mismatch-is-caught GUI.TestGUISequence GUI.sequence-mismatch-is-caught
+    GUI.TestGUIMocap GUI.mocap-mismatch-is-caught)
     isometricmorph_add_skipped_test(${test} "this ParaView has no GUI (paraview) to test")
   endforeach ()
   return ()
@@ -62,6 +63,20 @@ isometricmorph_add_checked_test(NAME GUI.sequence-mismatch-is-caught EXPECT_FAIL
   EXPECT "Failed Image Test"
   COMMAND ${gui_sequence_mismatch})
 
+# A motion-capture clip opened through File > Open and played 120 frames.
+isometricmorph_gui_script(TestGUIMocap.xml.in "${CMAKE_CURRENT_BINARY_DIR}/TestGUIMocap.xml" 120)
+isometricmorph_gui_command(gui_mocap "${CMAKE_CURRENT_BINARY_DIR}/TestGUIMocap.xml"
+  "${PROJECT_BINARY_DIR}/Testing/Temporary" TestGUIMocap.png)
+add_test(NAME GUI.TestGUIMocap COMMAND ${gui_mocap})
+# Stopped at frame 60 it must not match frame 120's baseline.
+isometricmorph_gui_script(TestGUIMocap.xml.in "${CMAKE_CURRENT_BINARY_DIR}/TestGUIMocap-60.xml" 60)
+isometricmorph_gui_command(gui_mocap_mismatch "${CMAKE_CURRENT_BINARY_DIR}/TestGUIMocap-60.xml"
+  "${PROJECT_BINARY_DIR}/Testing/Temporary/mismatch" TestGUIMocap.png)
+isometricmorph_add_checked_test(NAME GUI.mocap-mismatch-is-caught EXPECT_FAILURE
+  EXPECT "Failed Image Test"
+  COMMAND ${gui_mocap_mismatch})
+
 # The GUI and the pvpython image test each open a window: keep them apart.
-set_tests_properties(GUI.TestGUIMorph GUI.mismatch-is-caught GUI.TestGUISequence GUI.sequence-mismatch-is-caught PROPERTIES
+set_tests_properties(GUI.TestGUIMorph GUI.mismatch-is-caught GUI.TestGUISequence GUI.sequence-mismatch-is-caught
+  GUI.TestGUIMocap GUI.mocap-mismatch-is-caught PROPERTIES
   LABELS image RUN_SERIAL ON TIMEOUT 300)

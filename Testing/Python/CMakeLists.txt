@@ -59,6 +59,13 @@ foreach (demo IN ITEMS demo_render demo_skeleton demo_sequence)
             "${ISOMETRICMORPH_PLUGIN_PATH}" "${ISOMETRICMORPH_DATA_DIR}" "${CMAKE_CURRENT_BINARY_DIR}")
 endforeach ()
 
+# The motion-capture demo: the walk clip at 30 frames/s resampled 4x, bone
+# lengths plotted for the morph and the linear blend.
+isometricmorph_add_checked_test(NAME Demo.demo_mocap
+  EXPECT "isometric [0-9.e-]+, linear blend .*wrote mocap_bones.png"
+  COMMAND "${PVPYTHON_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/demo_mocap.py"
+          "${ISOMETRICMORPH_PLUGIN_PATH}" "${ISOMETRICMORPH_BVH_FILE}" "${CMAKE_CURRENT_BINARY_DIR}")
+
 # The C++ example resampling the sequence demo's keyframes: 4 segments, 41
 # frames, one setup per segment.
 isometricmorph_add_checked_test(NAME Example.MorphSequence EXPECT "wrote 41 frames \\(4 segment setups\\)"
