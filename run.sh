@@ -145,7 +145,7 @@ sanitize() {
   run_ctest "$SANITIZE"
 }
 
-# Long fuzzing runs: the seeded fuzzers with N cases each (both exit non-zero
+# Long fuzzing runs: the seeded fuzzers with N cases each (all exit non-zero
 # on any failure and print what failed, by hazard).
 fuzz() {
   local cases=${1:?usage: ./run.sh fuzz N [seed]} seed=${2:-1}
@@ -155,6 +155,8 @@ fuzz() {
   "$SANITIZE/FuzzCore" "$cases" "$seed"
   echo "== $cases cases through vtkIsometricMorph"
   "$BUILD/bin/FuzzFilter" "$cases" "$seed"
+  echo "== $cases BVH clips through the parser, under the sanitizers"
+  "$SANITIZE/FuzzBVH" "$cases" "$seed"
 }
 
 bench() {

@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -31,7 +32,7 @@ struct vtkBVHReader::Internals
 {
   std::unique_ptr<imorph::BVHMotion> Motion;
   std::string ReadFrom;
-  vtkMTimeType ReadAt = 0; // the reader's MTime then
+  std::filesystem::file_time_type WrittenAt; // the file's modification time then
   /// The frame of each time step (NO_REST_POSE).
   std::vector<int> StepFrames;
 };
@@ -64,15 +65,19 @@ double vtkBVHReader::GetFrameTime() const
 //------------------------------------------------------------------------------
 bool vtkBVHReader::ReadMotion()
 {
+  // Read again only for another file or a file written since: the
+  // settings apply to the clip as read.
   Internals& in = *this->Internal;
   const std::string name = this->FileName ? this->FileName : "";
-  if (in.Motion && in.ReadFrom == name && in.ReadAt == this->GetMTime())
+  std::error_code error;
+  const auto written = std::filesystem::last_write_time(name, error);
+  if (in.Motion && in.ReadFrom == name && !error && written == in.WrittenAt)
   {
     return true;
   }
   in.Motion.reset();
   in.ReadFrom = name;
-  in.ReadAt = this->GetMTime();
+  in.WrittenAt = written;
   if (name.empty())
   {
     vtkErrorMacro(<< "No FileName: give the .bvh file to read.");
@@ -158,11 +163,12 @@ int vtkBVHReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInform
     if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
     {
       const double t = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+      const double last = static_cast<double>(in.StepFrames.size() - 1);
       // A tolerance of a millionth of a frame, so that a time computed as
       // f * FrameTime elsewhere lands on frame f.
       const double spacing = this->FrameStride * motion.FrameTime();
       const double k = std::floor(t / spacing + 1e-6);
-      step = k <= 0.0 ? 0 : static_cast<size_t>(std::min(k, static_cast<double>(in.StepFrames.size() - 1)));
+      step = !(k > 0.0) ? 0 : static_cast<size_t>(std::min(k, last)); // NaN: the first frame
     }
     frame = in.StepFrames[step];
     output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), frame * motion.FrameTime());

@@ -26,8 +26,8 @@
  *
  * RestPose other than NO_REST_POSE outputs that one pose without time
  * steps: frame 0 (many clips start in their calibration pose) or the zero
- * pose (every channel zero: the offsets alone, usually a T-pose). It is a
- * morph's source for poses read from the same file.
+ * pose (the HIERARCHY's own: no rotation, every joint at its OFFSET, root
+ * included; usually a T-pose). A clip without frames gives the zero pose.
  *
  * Bad files are refused with an error naming the file and the line (a
  * truncated MOTION block, a frame with the wrong number of values, an
@@ -80,7 +80,7 @@ public:
   {
     NO_REST_POSE = 0, ///< the motion, one time step per frame
     FIRST_FRAME = 1,  ///< frame 0 alone
-    ZERO_POSE = 2     ///< every channel zero: the offsets alone
+    ZERO_POSE = 2     ///< no rotation, every joint at its OFFSET
   };
 
   ///@{
@@ -111,7 +111,7 @@ private:
   vtkBVHReader(const vtkBVHReader&) = delete;
   void operator=(const vtkBVHReader&) = delete;
 
-  /// Reads the file if it or a setting changed since the last read; false
+  /// Reads the file unless it was read already and not written since; false
   /// (with an error given) for a bad or missing file.
   bool ReadMotion();
 

@@ -449,8 +449,9 @@
         skeleton: one point per joint and end site, in the order the
         HIERARCHY lists them, and one line per (parent, child) pair, with
         point arrays JointName, Depth, Parent and JointId (global ids) and
-        field data FrameTime and Frame. Each frame is a time step, at the
-        file's Frame Time spacing; a time gives the frame at or before it,
+        field data FrameTime and Frame. Each frame read (every
+        FrameStride-th) is a time step at its own time (the file's Frame
+        Time apart); a time gives the frame at or before it,
         by forward kinematics (Euler rotations in the order the channels
         list them). Apply Isometric Temporal Interpolator to resample the
         clip with every bone keeping its length. A bad file is refused with
@@ -501,8 +502,9 @@
         </EnumerationDomain>
         <Documentation>
           None: the motion, one time step per frame. Frame 0 or Zero pose
-          (every channel zero: the offsets alone, usually a T-pose): that
-          one pose, without time steps, for example as a morph's source.
+          (the hierarchy's own: no rotation, every joint at its OFFSET,
+          usually a T-pose): that one pose, without time steps, for example
+          as a morph's source.
         </Documentation>
       </IntVectorProperty>
       <Hints>

@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <climits>
 #include <cmath>
@@ -84,7 +85,8 @@ public:
   /// A finite number, or an error naming the word and what it should be.
   double Number(const std::string& word, const std::string& what) const
   {
-    const char* begin = word.data() + (!word.empty() && word[0] == '+' ? 1 : 0);
+    const bool plus = word.size() > 1 && word[0] == '+' && (std::isdigit(static_cast<unsigned char>(word[1])) || word[1] == '.');
+    const char* begin = word.data() + (plus ? 1 : 0);
     const char* end = word.data() + word.size();
     double value = 0.0;
     const auto [stop, error] = std::from_chars(begin, end, value);
@@ -98,11 +100,30 @@ public:
 private:
   bool ReadLine()
   {
-    std::string text;
-    if (!std::getline(this->In, text))
+    // A line ends at LF, CR LF or a lone CR (old Mac files).
+    if (this->Pending.empty())
     {
-      return false;
+      std::string text;
+      if (!std::getline(this->In, text))
+      {
+        return false;
+      }
+      if (this->LineNumber == 0 && text.compare(0, 3, "\xEF\xBB\xBF") == 0)
+      {
+        text.erase(0, 3); // a UTF-8 byte-order mark
+      }
+      if (!text.empty() && text.back() == '\r')
+      {
+        text.pop_back();
+      }
+      for (size_t end; (end = text.rfind('\r')) != std::string::npos; text.erase(end))
+      {
+        this->Pending.push_back(text.substr(end + 1));
+      }
+      this->Pending.push_back(text);
     }
+    const std::string text = std::move(this->Pending.back());
+    this->Pending.pop_back();
     ++this->LineNumber;
     this->Line.clear();
     this->Index = 0;
@@ -118,14 +139,29 @@ private:
   std::istream& In;
   const std::string& Source;
   std::vector<std::string> Line;
+  std::vector<std::string> Pending; // the rest of a line split at lone CRs, last first
   size_t Index = 0;
   int LineNumber = 0;
 };
 
+// The format's words, in any case (exporters differ).
+bool Is(const std::string& word, const char* keyword)
+{
+  size_t k = 0;
+  for (; keyword[k] && k < word.size(); ++k)
+  {
+    if (std::tolower(static_cast<unsigned char>(word[k])) != std::tolower(static_cast<unsigned char>(keyword[k])))
+    {
+      return false;
+    }
+  }
+  return !keyword[k] && k == word.size();
+}
+
 bool IsKeyword(const std::string& w)
 {
-  return w == "ROOT" || w == "JOINT" || w == "End" || w == "OFFSET" || w == "CHANNELS" || w == "{" || w == "}" ||
-    w == "MOTION";
+  return Is(w, "ROOT") || Is(w, "JOINT") || Is(w, "End") || Is(w, "OFFSET") || Is(w, "CHANNELS") || w == "{" ||
+    w == "}" || Is(w, "MOTION");
 }
 
 bool ParseChannel(const std::string& word, BVHChannel& channel)
@@ -164,7 +200,7 @@ public:
     BVHJoint joint;
     joint.Parent = parent;
     joint.Depth = depth;
-    joint.EndSite = keyword == "End";
+    joint.EndSite = Is(keyword, "End");
     if (depth > MaxDepth)
     {
       this->In.Fail(line, "joints nested deeper than " + std::to_string(MaxDepth));
@@ -188,7 +224,8 @@ public:
     }
     if (joint.EndSite)
     {
-      if (name != "Site")
+      // "End Site", sometimes followed by a name, which is not used.
+      if (!Is(name.substr(0, name.find(' ')), "Site"))
       {
         this->In.Fail(line, "'End' must be followed by 'Site'");
       }
@@ -203,7 +240,7 @@ public:
       joint.Name = name;
     }
     const std::string what = (joint.EndSite ? std::string("the End Site of ") + this->Joints[parent].Name
-                                            : keyword + " " + joint.Name);
+                                            : (Is(keyword, "ROOT") ? "ROOT " : "JOINT ") + joint.Name);
     if (!braceOnLine)
     {
       const std::string brace = this->In.Expect("the '{' of " + what);
@@ -220,7 +257,7 @@ public:
     for (;;)
     {
       std::string word;
-      if (!this->In.Next(word) || word == "MOTION")
+      if (!this->In.Next(word) || Is(word, "MOTION"))
       {
         this->In.Fail(this->In.Current(),
           "the '{' of line " + std::to_string(open) + " (" + what + ") is never closed");
@@ -229,8 +266,12 @@ public:
       {
         break;
       }
-      if (word == "OFFSET")
+      if (Is(word, "OFFSET"))
       {
+        if (haveOffset)
+        {
+          this->In.Fail(this->In.Current(), what + " has a second OFFSET");
+        }
         Vec3 offset;
         for (int k = 0; k < 3; ++k)
         {
@@ -239,7 +280,7 @@ public:
         this->Joints[index].Offset = offset;
         haveOffset = true;
       }
-      else if (word == "CHANNELS" && !joint.EndSite)
+      else if (Is(word, "CHANNELS") && !joint.EndSite)
       {
         if (haveChannels)
         {
@@ -248,7 +289,7 @@ public:
         this->ChannelList(what, index);
         haveChannels = true;
       }
-      else if ((word == "JOINT" || word == "End") && !joint.EndSite)
+      else if ((Is(word, "JOINT") || Is(word, "End")) && !joint.EndSite)
       {
         this->Joint(word, index, depth + 1);
       }
@@ -269,6 +310,7 @@ private:
   // After CHANNELS: the count, then that many channel names.
   void ChannelList(const std::string& what, int index)
   {
+    const int line = this->In.Current();
     const std::string countWord = this->In.Expect("the channel count of " + what);
     int count = -1;
     const auto [stop, error] = std::from_chars(countWord.data(), countWord.data() + countWord.size(), count);
@@ -283,7 +325,7 @@ private:
       BVHChannel channel;
       if (IsKeyword(word))
       {
-        this->In.Fail(this->In.Current(),
+        this->In.Fail(line,
           "CHANNELS " + std::to_string(count) + " of " + what + " lists " + std::to_string(k) + " channels");
       }
       if (!ParseChannel(word, channel))
@@ -311,7 +353,7 @@ private:
 // "Frames: 12" or "Frames:12" (key "Frames:"); the text after the key.
 std::string AfterKey(Words& in, const std::string& first, const std::string& key, const std::string& what)
 {
-  if (first.compare(0, key.size(), key) != 0)
+  if (!Is(first.substr(0, key.size()), key.c_str()))
   {
     in.Fail(in.Current(), "'" + first + "' where '" + key + "' was expected");
   }
@@ -333,7 +375,7 @@ BVHMotion BVHMotion::Read(std::istream& in, const std::string& source)
   {
     throw InputError(source + ": the file is empty (a BVH file starts with HIERARCHY)");
   }
-  if (word != "HIERARCHY")
+  if (!Is(word, "HIERARCHY"))
   {
     words.Fail(words.Current(), "a BVH file starts with HIERARCHY, not '" + word + "'");
   }
@@ -341,14 +383,15 @@ BVHMotion BVHMotion::Read(std::istream& in, const std::string& source)
   for (;;)
   {
     word = words.Expect("ROOT or MOTION");
-    if (word == "MOTION")
+    if (Is(word, "MOTION"))
     {
       break;
     }
-    if (word != "ROOT")
+    if (!Is(word, "ROOT"))
     {
       words.Fail(words.Current(), "'" + word + "' where ROOT or MOTION was expected" +
-          (word == "}" ? " (a '}' without its '{')" : ""));
+          (word == "}" ? " (a '}' without its '{')"
+            : IsKeyword(word) ? " (a '}' too many before it closed the ROOT early?)" : ""));
     }
     hierarchy.Joint(word, -1, 0);
   }
@@ -369,7 +412,7 @@ BVHMotion BVHMotion::Read(std::istream& in, const std::string& source)
   }
   motion.Frames = static_cast<int>(count);
   const std::string frame = words.Expect("'Frame Time:'");
-  if (frame != "Frame")
+  if (!Is(frame, "Frame"))
   {
     words.Fail(words.Current(), "'" + frame + "' where 'Frame Time:' was expected");
   }
@@ -385,10 +428,11 @@ BVHMotion BVHMotion::Read(std::istream& in, const std::string& source)
     words.Fail(words.Current(), "values on the Frame Time: line");
   }
 
-  // The frames, one per line. Memory grows with the lines read, so a wrong
-  // Frames: count costs no more than the file.
+  // The frames, one per line. Memory grows with the lines read (a first
+  // reservation of at most 8 MB), so a wrong Frames: count costs no more
+  // than the file.
   const size_t c = static_cast<size_t>(motion.Channels);
-  motion.Values.reserve(c * static_cast<size_t>(std::min(motion.Frames, 1 << 14)));
+  motion.Values.reserve(std::min(c * static_cast<size_t>(motion.Frames), size_t(1) << 20));
   std::vector<std::string> values;
   for (int f = 0; f < motion.Frames && c > 0; ++f)
   {
@@ -440,8 +484,7 @@ Points BVHMotion::Pose(int frame, double scale) const
 
 Points BVHMotion::ZeroPose(double scale) const
 {
-  const std::vector<double> zeros(static_cast<size_t>(this->Channels), 0.0);
-  return this->PoseWith(zeros.data(), scale);
+  return this->PoseWith(nullptr, scale);
 }
 
 Points BVHMotion::PoseWith(const double* values, double scale) const
@@ -454,7 +497,7 @@ Points BVHMotion::PoseWith(const double* values, double scale) const
     const BVHJoint& joint = this->JointList[j];
     Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
     Vec3 translation = joint.Offset;
-    for (size_t k = 0; k < joint.Channels.size(); ++k)
+    for (size_t k = 0; values && k < joint.Channels.size(); ++k)
     {
       const double v = values[joint.FirstChannel + static_cast<int>(k)];
       if (joint.Channels[k].Rotation)

@@ -9,7 +9,14 @@
 // (for "Zrotation Xrotation Yrotation", Rz Rx Ry, degrees, acting on column
 // vectors); the local translation is the OFFSET, each position channel
 // replacing its own coordinate (a root's "Xposition Yposition Zposition"
-// place it); then G_j = G_p R_j and P_j = P_p + G_p t_j.
+// place it, as Blender's importer and PyMO do; on other joints too, as
+// Blender does), the others keeping the offset's; then G_j = G_p R_j and
+// P_j = P_p + G_p t_j.
+//
+// Keywords are read in any case; line ends may be LF, CR LF or CR; a frame
+// is one line. More frames than "Frames:" announces are refused, as are
+// fewer (most readers take what is there; a wrong count more often means a
+// damaged file).
 #ifndef imorph_BVHMotion_h
 #define imorph_BVHMotion_h
 
@@ -59,10 +66,12 @@ public:
 
   /// Joint positions at frame 0 <= frame < NumberOfFrames(), times `scale`.
   Points Pose(int frame, double scale) const;
-  /// Joint positions with every channel zero: the offsets alone.
+  /// The HIERARCHY's own pose: no rotation, every joint at its OFFSET (the
+  /// root too: position channels are ignored), times `scale`.
   Points ZeroPose(double scale) const;
 
 private:
+  /// Forward kinematics of one frame's channel values (none: the zero pose).
   Points PoseWith(const double* values, double scale) const;
 
   std::vector<BVHJoint> JointList;

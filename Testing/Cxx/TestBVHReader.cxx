@@ -16,6 +16,7 @@
 #include "vtkPointData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
+#include "vtkTransform.h"
 
 #include <fstream>
 #include <vector>
@@ -97,6 +98,105 @@ const char* const Small = "HIERARCHY\n"                                      // 
                           "1 2 3 90 0 0 0 0 0\n"                             // 19
                           "1 2 3 0 0 0 90 0 0\n";                            // 20
 
+// Channel orders other than XYZ with several angles at once, position
+// channels on a joint that is not the root, a joint with two channels; one
+// frame.
+const char* const Mixed = "HIERARCHY\n"
+                          "ROOT Hips\n"
+                          "{\n"
+                          "  OFFSET 1 2 3\n"
+                          "  CHANNELS 6 Zposition Xposition Yposition Yrotation Xrotation Zrotation\n"
+                          "  JOINT Chest\n"
+                          "  {\n"
+                          "    OFFSET 0 2 0\n"
+                          "    CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation\n"
+                          "    JOINT Neck\n"
+                          "    {\n"
+                          "      OFFSET 0.5 1 -0.25\n"
+                          "      CHANNELS 3 Xrotation Zrotation Yrotation\n"
+                          "      End Site\n"
+                          "      {\n"
+                          "        OFFSET 0 1.5 0.5\n"
+                          "      }\n"
+                          "    }\n"
+                          "  }\n"
+                          "  JOINT Leg\n"
+                          "  {\n"
+                          "    OFFSET 1 -1 0\n"
+                          "    CHANNELS 2 Zrotation Xrotation\n"
+                          "    End Site\n"
+                          "    {\n"
+                          "      OFFSET 0 -2 0.3\n"
+                          "    }\n"
+                          "  }\n"
+                          "}\n"
+                          "MOTION\n"
+                          "Frames: 1\n"
+                          "Frame Time: 0.04\n"
+                          "0.3 0.1 0.2 30 -20 45 0.25 2.5 -0.5 15 25 -35 40 -60 20 -30 50\n";
+
+// The Mixed clip's joints by VTK's own transforms: each joint's transform
+// is its parent's, then the translation, then the rotations in the listed
+// order (vtkTransform's pre-multiplication), applied to the origin.
+std::vector<std::array<double, 3>> MixedByTransforms()
+{
+  vtkNew<vtkTransform> hips, chest, neck, leg;
+  hips->Translate(0.1, 0.2, 0.3); // the position channels replace the OFFSET
+  hips->RotateY(30);
+  hips->RotateX(-20);
+  hips->RotateZ(45);
+  chest->Concatenate(hips);
+  chest->Translate(0.25, 2.5, -0.5);
+  chest->RotateZ(15);
+  chest->RotateY(25);
+  chest->RotateX(-35);
+  neck->Concatenate(chest);
+  neck->Translate(0.5, 1, -0.25);
+  neck->RotateX(40);
+  neck->RotateZ(-60);
+  neck->RotateY(20);
+  leg->Concatenate(hips);
+  leg->Translate(1, -1, 0);
+  leg->RotateZ(-30);
+  leg->RotateX(50);
+  std::vector<std::array<double, 3>> joints(6);
+  const double origin[3] = { 0, 0, 0 }, neckEnd[3] = { 0, 1.5, 0.5 }, legEnd[3] = { 0, -2, 0.3 };
+  hips->TransformPoint(origin, joints[0].data());
+  chest->TransformPoint(origin, joints[1].data());
+  neck->TransformPoint(origin, joints[2].data());
+  neck->TransformPoint(neckEnd, joints[3].data());
+  leg->TransformPoint(origin, joints[4].data());
+  leg->TransformPoint(legEnd, joints[5].data());
+  return joints;
+}
+
+double MaxDistanceTo(vtkPolyData* out, const std::vector<std::array<double, 3>>& expected)
+{
+  if (out->GetNumberOfPoints() != static_cast<vtkIdType>(expected.size()))
+  {
+    return 1e300;
+  }
+  double worst = 0.0;
+  for (vtkIdType j = 0; j < out->GetNumberOfPoints(); ++j)
+  {
+    double p[3];
+    out->GetPoint(j, p);
+    worst = std::max(worst, std::sqrt(vtkMath::Distance2BetweenPoints(p, expected[j].data())));
+  }
+  return worst;
+}
+
+vtkSmartPointer<vtkPolyData> ReadText(const std::string& text, const std::string& file)
+{
+  std::ofstream(file, std::ios::binary) << text;
+  vtkNew<vtkBVHReader> reader;
+  reader->SetFileName(file.c_str());
+  reader->Update();
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->DeepCopy(reader->GetOutput());
+  return copy;
+}
+
 std::string Replace(std::string text, const std::string& from, const std::string& to)
 {
   const size_t at = text.find(from);
@@ -165,6 +265,8 @@ int main(int argc, char* argv[])
     height = frame == 0 ? Height(reference) : height;
     vtkPolyData* out = At(reader, frame * FrameTime);
     CheckSkeleton(out, reference, 1e-6 * height, "frame " + std::to_string(frame));
+    std::cout << "frame " << frame << ": largest joint distance to PyMO's " << MaxPointDistance(out, reference)
+              << " (the skeleton is " << height << " tall)\n";
     auto* shown = vtkIntArray::SafeDownCast(out->GetFieldData()->GetArray("Frame"));
     test::Check(shown && shown->GetValue(0) == frame, "field data Frame " + std::to_string(frame));
     test::Check(out->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()) == frame * FrameTime,
@@ -244,8 +346,9 @@ int main(int argc, char* argv[])
   double p0[3], p1[3];
   zero->GetPoint(0, p0);
   zero->GetPoint(1, p1);
-  test::Check(p0[0] == 0.0 && p0[1] == 0.0 && p0[2] == 0.0 && p1[0] == 0.0 && p1[1] == 8.473 && p1[2] == 0.0,
-    "zero pose: the root at the origin (its position channels 0), Spine at its OFFSET 0 8.473 0");
+  test::Check(p0[0] == 11.2666 && p0[1] == 35.419 && p0[2] == -54.3259 && p1[0] == 11.2666 &&
+      p1[1] == 35.419 + 8.473 && p1[2] == -54.3259,
+    "zero pose: the root at its OFFSET 11.2666 35.4190 -54.3259, Spine 8.473 above it");
 
   // The small clip, exact: frame 0 turns the root 90 degrees about z, frame
   // 1 the spine; the root's channels place it at (1, 2, 3).
@@ -271,13 +374,44 @@ int main(int argc, char* argv[])
     test::CheckAtMost(e1, 1e-14, "small clip frame 1: spine turned 90 degrees about z");
   }
 
+  // Orders, non-root positions: against VTK's transforms.
+  {
+    vtkSmartPointer<vtkPolyData> mixed = ReadText(Mixed, "TestBVHReader-mixed.bvh");
+    test::CheckAtMost(MaxDistanceTo(mixed, MixedByTransforms()), 1e-13,
+      "mixed channel orders and non-root positions against vtkTransform");
+    // The zero pose: every joint at its OFFSET, the root too.
+    vtkNew<vtkBVHReader> zeroPose;
+    zeroPose->SetFileName("TestBVHReader-mixed.bvh");
+    zeroPose->SetRestPose(vtkBVHReader::ZERO_POSE);
+    zeroPose->Update();
+    const std::vector<std::array<double, 3>> offsets = { { { 1, 2, 3 } }, { { 1, 4, 3 } }, { { 1.5, 5, 2.75 } },
+      { { 1.5, 6.5, 3.25 } }, { { 2, 1, 3 } }, { { 2, -1, 3.3 } } };
+    test::CheckAtMost(MaxDistanceTo(zeroPose->GetOutput(), offsets), 1e-15, "zero pose: the offsets alone");
+    // The same clip written as other exporters write it: lower-case
+    // keywords, CR or CR LF line ends, a byte-order mark, a named End Site.
+    std::string lower = Replace(Replace(Replace(Mixed, "HIERARCHY", "hierarchy"), "JOINT Chest", "joint Chest"),
+      "End Site\n    {\n      OFFSET 0 -2", "End Site LegTip\n    {\n      OFFSET 0 -2");
+    std::string cr = Mixed, crlf;
+    std::replace(cr.begin(), cr.end(), '\n', '\r');
+    for (char c : std::string(Mixed))
+    {
+      crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+    }
+    int variant = 0;
+    for (const std::string& text : { lower, cr, crlf, "\xEF\xBB\xBF" + std::string(Mixed) })
+    {
+      test::CheckAtMost(MaxDistanceTo(ReadText(text, "TestBVHReader-variant.bvh"), MixedByTransforms()), 1e-13,
+        "the mixed clip written another way (" + std::to_string(variant++) + ")");
+    }
+  }
+
   // Bad files: the error names the line; the output is empty.
   CheckRefused(Replace(Small, "1 2 3 0 0 0 90 0 0\n", ""), "line 19: the MOTION block ends after 1 of the 2 frames",
     "a truncated MOTION block");
   CheckRefused(Replace(Small, "1 2 3 0 0 0 90 0 0", "1 2 3 0 0 0 90 0"),
     "line 20: frame 1 has 8 values, but the HIERARCHY has 9 channels", "a frame with a value missing");
   CheckRefused(Replace(Small, "CHANNELS 3 Zrotation Xrotation Yrotation", "CHANNELS 3 Zrotation Xrotation"),
-    "line 10: CHANNELS 3 of JOINT Spine lists 2 channels", "a CHANNELS line one name short");
+    "line 9: CHANNELS 3 of JOINT Spine lists 2 channels", "a CHANNELS line one name short");
   CheckRefused(Replace(Small, "CHANNELS 3 Zrotation", "CHANNELS 3 Zrotatoin"), "line 9: unknown channel 'Zrotatoin'",
     "an unknown channel name");
   CheckRefused(Replace(Small, "1 2 3 0 0 0 90", "1 2 3 0 zero 0 90"),
@@ -296,6 +430,12 @@ int main(int argc, char* argv[])
   CheckRefused(Replace(Small, "Frame Time: 0.5", "Frame Time: -0.5"), "line 18: Frame Time: must be positive",
     "a negative frame time");
   CheckRefused(Replace(Small, "1 2 3 90", "1 2 3 nan"), "line 19: 'nan' is not a number", "a NaN value");
+  CheckRefused(Replace(Small, "OFFSET 0 2 0\n", "OFFSET 0 2 0\n    OFFSET 0 3 0\n"),
+    "line 9: JOINT Spine has a second OFFSET", "two OFFSET lines");
+  CheckRefused(Replace(Small, "  }\n}\n", "  }\n}\n}\n  JOINT Arm\n  {\n    OFFSET 1 0 0\n  }\n}\n"),
+    "line 16: '}' where ROOT or MOTION was expected", "a '}' too many inside the hierarchy");
+  CheckRefused(std::string(Small) + "1 2 3 0 0 0 0 0 0\n", "line 21: values after the 2 frames that line 17 announces",
+    "more frames than announced");
   {
     vtkNew<vtkBVHReader> missing;
     vtkNew<ErrorCapture> errors;

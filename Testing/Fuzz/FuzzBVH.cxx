@@ -126,9 +126,9 @@ std::string Text(const std::vector<std::string>& lines, bool crlf)
   return text;
 }
 
-// One planted defect and the words its refusal must contain; false if this
-// clip has nothing to plant it in.
-bool Plant(std::mt19937& rng, Clip& clip, std::string& defect)
+// One planted defect, the words its refusal must contain and the line it
+// must name; false if this clip has nothing to plant it in.
+bool Plant(std::mt19937& rng, Clip& clip, std::string& defect, size_t& line)
 {
   const size_t motion = clip.Lines.size() - (clip.Channels > 0 ? clip.Frames : 0) - 3;
   switch (Uniform(rng, 0, 6))
@@ -137,16 +137,18 @@ bool Plant(std::mt19937& rng, Clip& clip, std::string& defect)
       if (clip.Frames == 0 || clip.Channels == 0)
         return false;
       clip.Lines.pop_back();
+      line = clip.Lines.size(); // the file ends there
       defect = "the MOTION block ends after";
       return true;
     case 1: // a frame with a value missing (not its only one: a blank line is no frame)
     {
       if (clip.Frames == 0 || clip.Channels < 2)
         return false;
-      std::string& line = clip.Lines[clip.Lines.size() - 1 - Uniform(rng, 0, clip.Frames - 1)];
-      while (!line.empty() && line.back() == ' ')
-        line.pop_back();
-      line = line.substr(0, line.find_last_of(' ') == std::string::npos ? 0 : line.find_last_of(' '));
+      line = clip.Lines.size() - static_cast<size_t>(Uniform(rng, 0, clip.Frames - 1));
+      std::string& text = clip.Lines[line - 1];
+      while (!text.empty() && text.back() == ' ')
+        text.pop_back();
+      text = text.substr(0, text.find_last_of(' ') == std::string::npos ? 0 : text.find_last_of(' '));
       defect = "values, but the HIERARCHY has";
       return true;
     }
@@ -154,8 +156,9 @@ bool Plant(std::mt19937& rng, Clip& clip, std::string& defect)
     {
       if (clip.ChannelLines.empty())
         return false;
-      std::string& line = clip.Lines[clip.ChannelLines[Uniform(rng, 0, static_cast<int>(clip.ChannelLines.size()) - 1)]];
-      line.replace(line.find("tion") + 1, 1, "x"); // Xrotation -> Xroxation
+      line = clip.ChannelLines[Uniform(rng, 0, static_cast<int>(clip.ChannelLines.size()) - 1)] + 1;
+      std::string& text = clip.Lines[line - 1];
+      text.replace(text.find("tion") + 1, 1, "x"); // Xrotation -> Xroxation
       defect = "unknown channel";
       return true;
     }
@@ -163,8 +166,9 @@ bool Plant(std::mt19937& rng, Clip& clip, std::string& defect)
     {
       if (clip.ChannelLines.empty())
         return false;
-      std::string& line = clip.Lines[clip.ChannelLines[Uniform(rng, 0, static_cast<int>(clip.ChannelLines.size()) - 1)]];
-      line = line.substr(0, line.find_last_of(' '));
+      line = clip.ChannelLines[Uniform(rng, 0, static_cast<int>(clip.ChannelLines.size()) - 1)] + 1;
+      std::string& text = clip.Lines[line - 1];
+      text = text.substr(0, text.find_last_of(' '));
       defect = "channels";
       return true;
     }
@@ -172,17 +176,20 @@ bool Plant(std::mt19937& rng, Clip& clip, std::string& defect)
     {
       if (clip.Frames == 0 || clip.Channels == 0)
         return false;
-      std::string& line = clip.Lines[clip.Lines.size() - 1 - Uniform(rng, 0, clip.Frames - 1)];
-      line = (Uniform(rng, 0, 1) ? "x" : "1.5.5") + line.substr(line.find(' ') == std::string::npos ? line.size() : line.find(' '));
+      line = clip.Lines.size() - static_cast<size_t>(Uniform(rng, 0, clip.Frames - 1));
+      std::string& text = clip.Lines[line - 1];
+      text = (Uniform(rng, 0, 1) ? "x" : "1.5.5") + text.substr(text.find(' ') == std::string::npos ? text.size() : text.find(' '));
       defect = "is not a number";
       return true;
     }
     case 5: // the last root's '}' missing
       clip.Lines.erase(clip.Lines.begin() + static_cast<std::ptrdiff_t>(motion) - 1);
+      line = motion; // MOTION, one line up
       defect = "is never closed";
       return true;
     default: // one '}' too many
       clip.Lines.insert(clip.Lines.begin() + static_cast<std::ptrdiff_t>(motion), "}");
+      line = motion + 1;
       defect = "without its '{'";
       return true;
   }
@@ -265,7 +272,8 @@ int main(int argc, char* argv[])
     Clip clip = RandomClip(rng);
     const int kind = Uniform(rng, 0, 2); // valid, planted defect, mangled
     std::string defect;
-    if (kind == 1 && !Plant(rng, clip, defect))
+    size_t defectLine = 0;
+    if (kind == 1 && !Plant(rng, clip, defect, defectLine))
     {
       continue;
     }
@@ -308,10 +316,14 @@ int main(int argc, char* argv[])
       }
       else
       {
-        tally.Refusal(k, hazard, defect, e.what());
-        if (kind == 1 && !NamesALine(e.what(), lines))
+        const std::string where = "fuzz.bvh: line " + std::to_string(defectLine) + ": ";
+        if (kind == 1 && std::string(e.what()).compare(0, where.size(), where) != 0)
         {
-          tally.Fail(k, hazard, std::string("refused without a line: ") + e.what());
+          tally.Fail(k, hazard, "refused naming another line than " + std::to_string(defectLine) + ": " + e.what());
+        }
+        else
+        {
+          tally.Refusal(k, hazard, defect, e.what());
         }
       }
     }
