@@ -10,7 +10,7 @@ vtk_module_autoinit(TARGETS MorphBenchmark MODULES VTK::IOPLY)
 # silently break.
 if (BUILD_TESTING)
   isometricmorph_add_checked_test(NAME Benchmark.Quick
-    EXPECT "benchmark: 15 results parsed, 2 scaling rounds"
+    EXPECT "benchmark: 15 results parsed, 2 scaling rounds, 21 continuity rows"
     COMMAND "${SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/benchmark.py" --quick
       --build "${PROJECT_BINARY_DIR}" --data "${PROJECT_SOURCE_DIR}/Data"
       --out "${CMAKE_CURRENT_BINARY_DIR}/quick")
@@ -21,3 +21,9 @@ if (BUILD_TESTING)
     COMMAND "${SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/check_missed_target.py"
       "${PROJECT_SOURCE_DIR}/Documentation/benchmark/results.csv" "${CMAKE_CURRENT_BINARY_DIR}/missed")
 endif ()
+
+# Continuity in the poses: how far each method's frame moves under noise on
+# the target (Metrics/Continuity.h), for the report.
+add_executable(MeasureContinuity MeasureContinuity.cxx)
+target_link_libraries(MeasureContinuity PRIVATE IsometricMorphCore IsometricMorphMetrics)
+target_include_directories(MeasureContinuity PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Core") # PlyMesh.h

@@ -7,9 +7,10 @@ peak memory is its own), collects the CSV rows and writes the report
     benchmark.py --build build --quick --out /tmp/bench   # small meshes, few frames
 
 --report-only CSV regenerates the report from an existing results file (and
-the scaling rounds and frames in parallel from scaling.csv and parallel.csv
-beside it, when present). --parallel-frames reruns only the frames in
-parallel (parallel_frames.py) and regenerates the report with them.
+the scaling rounds, frames in parallel and continuity from scaling.csv,
+parallel.csv and continuity.csv beside it, when present). --parallel-frames
+reruns only the frames in parallel (parallel_frames.py), --continuity only
+the continuity measures (continuity.py), and regenerates the report with them.
 
 The exit code is 1 when a target in the report is missed (each one printed;
 in quick mode they are printed only).
@@ -22,6 +23,7 @@ import platform
 import subprocess
 import sys
 
+import continuity
 import parallel_frames
 
 METHODS = ["Linear", "LeastSquares", "DeformationGradient", "Paper", "Refined"]
@@ -413,8 +415,9 @@ def speed_sections(rows, meshes, rounds):
     return lines
 
 
-def target_section(rows, real, rounds):
-    """The targets table, and the targets it marks as missed."""
+def target_section(rows, real, rounds, extra=()):
+    """The targets table, and the targets it marks as missed; `extra`: more
+    (label, value, bound) to check."""
     lines = []
     big1, big2 = BIG
     ls1 = least_squares_at(rows, big1)
@@ -481,6 +484,8 @@ def target_section(rows, real, rounds):
         if normal:
             check("%s Refined N = %d mean normal / plain's at the same error" % (m, BEST_ITERATIONS),
                   best["mean_normal_deg@0.5"] / normal, 1.0)
+    for label, value, bound in extra:
+        check(label, value, bound)
     if checks:
         lines += ["", "## Targets", "", "| target | measured | bound | met |", "|---|---|---|---|"] + checks
 
@@ -602,7 +607,7 @@ def draw_plots(rows, meshes, real, report_dir):
     plt.close(fig)
 
 
-def write_report(rows, report_dir, command, rounds=None, parallel=None):
+def write_report(rows, report_dir, command, rounds=None, parallel=None, continuity_rows=None):
     """Writes REPORT.md and its plots from the rows; returns the targets missed."""
     os.makedirs(report_dir, exist_ok=True)
     meshes = []
@@ -621,8 +626,12 @@ def write_report(rows, report_dir, command, rounds=None, parallel=None):
              "frame time is the median over the frames measured, spread over t; peak memory is the",
              "whole benchmark process (one process per mesh and method).", ""]
     lines += quality_sections(rows, meshes, real)
+    continuity_targets = []
+    if continuity_rows:
+        continuity_lines, continuity_targets = continuity.section(continuity_rows)
+        lines += continuity_lines
     lines += speed_sections(rows, meshes, rounds)
-    targets, missed = target_section(rows, real, rounds)
+    targets, missed = target_section(rows, real, rounds, continuity_targets)
     lines += targets
     lines += solver_section(rows)
     if parallel:
@@ -655,9 +664,11 @@ def main():
     p.add_argument("--report-only", metavar="CSV")
     p.add_argument("--parallel-frames", action="store_true",
                    help="only the frames-in-parallel runs; the rest of the report from REPORT's results.csv")
+    p.add_argument("--continuity", action="store_true",
+                   help="only the continuity measures; the rest of the report from REPORT's results.csv")
     a = p.parse_args()
     report = a.report or a.out
-    if a.report_only or a.parallel_frames:
+    if a.report_only or a.parallel_frames or a.continuity:
         csv_dir = os.path.dirname(os.path.abspath(a.report_only)) if a.report_only else report
         if a.parallel_frames:
             os.makedirs(a.out, exist_ok=True)
@@ -668,17 +679,29 @@ def main():
                                     ENV, run)
             import shutil
             shutil.copy(fresh, os.path.join(report, "parallel.csv"))
+        if a.continuity:
+            os.makedirs(a.out, exist_ok=True)
+            fresh = os.path.join(a.out, "continuity.csv")
+            if os.path.exists(fresh):
+                os.remove(fresh)
+            continuity.measure(a.build, fresh, [(m, os.path.join(a.shared, s), os.path.join(a.shared, t))
+                                                for m, s, t in REAL], run)
+            import shutil
+            shutil.copy(fresh, os.path.join(report, "continuity.csv"))
         rows = read_rows(a.report_only or os.path.join(csv_dir, "results.csv"))
         scaling = os.path.join(csv_dir, "scaling.csv")
         parallel = os.path.join(csv_dir, "parallel.csv")
+        smooth = os.path.join(csv_dir, "continuity.csv")
         return report_targets(write_report(rows, report, "./run.sh bench",
                                            read_scaling(scaling) if os.path.exists(scaling) else None,
-                                           parallel_frames.read(parallel) if os.path.exists(parallel) else None))
+                                           parallel_frames.read(parallel) if os.path.exists(parallel) else None,
+                                           continuity.read(smooth) if os.path.exists(smooth) else None))
     os.makedirs(a.out, exist_ok=True)
     results = os.path.join(a.out, "results.csv")
     scaling = os.path.join(a.out, "scaling.csv")
     parallel = os.path.join(a.out, "parallel.csv")
-    for stale in (results, scaling, parallel):
+    smooth = os.path.join(a.out, "continuity.csv")
+    for stale in (results, scaling, parallel, smooth):
         if os.path.exists(stale):
             os.remove(stale)
     if a.quick:
@@ -692,6 +715,8 @@ def main():
         # Two rounds on the two bundled pairs: only that the rounds run and parse.
         scaling_rounds(a.build, scaling, *[(m, os.path.join(a.data, s), os.path.join(a.data, t))
                                            for m, s, t in QUICK], 2, 3)
+        continuity.measure(a.build, smooth, [(m, os.path.join(a.data, s), os.path.join(a.data, t))
+                                             for m, s, t in QUICK[:1]], run)
     else:
         for mesh, s, t in REAL:
             for meth in METHODS:
@@ -713,6 +738,8 @@ def main():
                                            for m, levels in SUBDIVIDED], SCALING_ROUNDS, 20)
         parallel_frames.measure(a.build, ROOT, parallel, parallel_frames.keyframes(a.shared, a.out, subdivide_poses),
                                 ENV, run)
+        continuity.measure(a.build, smooth, [(m, os.path.join(a.shared, s), os.path.join(a.shared, t))
+                                             for m, s, t in REAL], run)
     rows = read_rows(results)
     expected = {(m, meth) for m, _, _ in (QUICK if a.quick else REAL) for meth in METHODS}
     missing = expected - {(r["mesh"], r["method"]) for r in rows}
@@ -720,14 +747,15 @@ def main():
         print("missing results:", sorted(missing))
         return 1
     rounds = read_scaling(scaling)
+    smooth_rows = continuity.read(smooth) if os.path.exists(smooth) else []
     missed = write_report(rows, report, "./run.sh bench", rounds,
-                          parallel_frames.read(parallel) if os.path.exists(parallel) else None)
+                          parallel_frames.read(parallel) if os.path.exists(parallel) else None, smooth_rows)
     if not a.quick:
         import shutil
-        for done in (results, scaling, parallel):
+        for done in (results, scaling, parallel, smooth):
             shutil.copy(done, os.path.join(report, os.path.basename(done)))
-    print("benchmark: %d results parsed, %d scaling rounds, %d targets missed" % (
-        len(rows), len(rounds), len(missed)))
+    print("benchmark: %d results parsed, %d scaling rounds, %d continuity rows, %d targets missed" % (
+        len(rows), len(rounds), len(smooth_rows), len(missed)))
     if a.quick:
         # Three frames of small meshes on a loaded machine: the targets are
         # printed, but only the full run is held to them.

@@ -79,22 +79,26 @@ void DeformationGradientMorph::Setup(
     omega.col(g) = aa.angle() * aa.axis();
   }
 
-  // Unwrap rotations near pi: breadth first over the dual graph from each
-  // component's least-rotated triangle, a triangle turning by more than
-  // UnwrapAngle takes whichever of theta a and (theta - 2 pi) a is closer to
-  // its parent's choice, so neighbours go round pi the same way.
+  // Unwrap rotations near pi. Which way round pi a triangle turns (its
+  // rotation vector theta a or (theta - 2 pi) a) is decided breadth first
+  // over the dual graph, each triangle turning by more than BranchAngle
+  // taking whichever is closer to its parent's choice, so that neighbours go
+  // round pi the same way. Two things keep the frame continuous in the
+  // poses. The search starts from each component's lowest-numbered triangle
+  // and follows the connectivity alone, so noise on a pose cannot move the
+  // places where the choices meet. And the long way is taken in full only
+  // above UnwrapAngle: between LongWayFrom and it, the frame blends the two
+  // ways smoothly (LongWeight), so no triangle's frame jumps when its angle
+  // crosses a threshold.
   std::vector<std::vector<int>> neighbours(m);
   for (const DualArc& arc : topo.Arcs)
   {
     neighbours[arc.TriangleA].push_back(arc.TriangleB);
     neighbours[arc.TriangleB].push_back(arc.TriangleA);
   }
-  std::vector<int> order(m);
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return angle[a] < angle[b]; });
-  std::vector<bool> seen(m, false);
+  std::vector<bool> longWay(m, false), seen(m, false);
   std::deque<int> queue;
-  for (int start : order)
+  for (int start = 0; start < m; ++start)
   {
     if (seen[start])
     {
@@ -106,6 +110,7 @@ void DeformationGradientMorph::Setup(
     {
       const int f = queue.front();
       queue.pop_front();
+      const Vec3 parent = longWay[f] ? Vec3(omega.col(f) - 2.0 * M_PI * omega.col(f) / angle[f]) : Vec3(omega.col(f));
       for (int g : neighbours[f])
       {
         if (seen[g])
@@ -113,14 +118,11 @@ void DeformationGradientMorph::Setup(
           continue;
         }
         seen[g] = true;
-        if (unwrap && angle[g] > UnwrapAngle)
+        if (unwrap && angle[g] > BranchAngle)
         {
           const Vec3 w = omega.col(g);
           const Vec3 other = w - 2.0 * M_PI * w / angle[g];
-          if ((other - omega.col(f)).squaredNorm() < (w - omega.col(f)).squaredNorm())
-          {
-            omega.col(g) = other;
-          }
+          longWay[g] = (other - parent).squaredNorm() < (w - parent).squaredNorm();
         }
         queue.push_back(g);
       }
@@ -128,11 +130,17 @@ void DeformationGradientMorph::Setup(
   }
 
   this->Axis.resize(3, m);
-  this->Angle.resize(m);
+  this->Angle = angle;
+  this->LongWeight.setZero(m);
   for (int g = 0; g < m; ++g)
   {
-    this->Angle[g] = omega.col(g).norm();
-    this->Axis.col(g) = this->Angle[g] > 0.0 ? Vec3(omega.col(g) / this->Angle[g]) : Vec3::UnitZ();
+    this->Axis.col(g) = angle[g] > 0.0 ? Vec3(omega.col(g) / angle[g]) : Vec3::UnitZ();
+    if (longWay[g])
+    {
+      // A smooth step from 0 at LongWayFrom to 1 at UnwrapAngle.
+      const double u = std::clamp((angle[g] - LongWayFrom) / (UnwrapAngle - LongWayFrom), 0.0, 1.0);
+      this->LongWeight[g] = u * u * (3.0 - 2.0 * u);
+    }
   }
 
   // Pieces of the vertex graph: one pinned point each, centroids on their
@@ -180,13 +188,20 @@ const Points& DeformationGradientMorph::FrameEdges(const MeshTopology& topo, dou
   ForEachBlock(m, 0, [&](int begin, int end) {
     for (int g = begin; g < end; ++g)
     {
-      // Rodrigues' rotation by t |w| about w / |w| of (1 - t) e + t S e.
+      // Rodrigues' rotation by t theta about the axis of (1 - t) e + t S e,
+      // or by t (theta - 2 pi) the long way round, or a blend of the two.
       const Vec3 axis = this->Axis.col(g);
-      const double c = std::cos(t * this->Angle[g]), s = std::sin(t * this->Angle[g]);
+      const double w = this->LongWeight[g];
+      const double shortAngle = t * this->Angle[g], longAngle = t * (this->Angle[g] - 2.0 * M_PI);
+      const double c = std::cos(w < 1.0 ? shortAngle : longAngle), s = std::sin(w < 1.0 ? shortAngle : longAngle);
+      const double cl = std::cos(longAngle), sl = std::sin(longAngle);
       for (int k = 0; k < 3; ++k)
       {
         const Vec3 v = (1.0 - t) * this->Edge0.col(3 * g + k) + t * this->StretchedEdge0.col(3 * g + k);
-        edges.col(3 * g + k) = c * v + s * axis.cross(v) + (1.0 - c) * axis.dot(v) * axis;
+        const Vec3 across = axis.cross(v), along = axis.dot(v) * axis;
+        const Vec3 turned = c * v + s * across + (1.0 - c) * along;
+        edges.col(3 * g + k) =
+          w > 0.0 && w < 1.0 ? Vec3((1.0 - w) * turned + w * (cl * v + sl * across + (1.0 - cl) * along)) : turned;
       }
     }
   });

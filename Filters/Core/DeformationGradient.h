@@ -17,9 +17,12 @@ namespace imorph
 class DeformationGradientMorph
 {
 public:
-  /// Rotation angles above this (150 degrees) are where neighbours can turn
-  /// round pi in opposite directions; only those are unwrapped.
-  static constexpr double UnwrapAngle = 150.0 * M_PI / 180.0;
+  /// Rotation angles above BranchAngle (90 degrees) may go the long way
+  /// round pi, to agree with their neighbours; that way is blended in from
+  /// LongWayFrom (140 degrees) and taken in full above UnwrapAngle (160).
+  static constexpr double BranchAngle = 90.0 * M_PI / 180.0;
+  static constexpr double LongWayFrom = 140.0 * M_PI / 180.0;
+  static constexpr double UnwrapAngle = 160.0 * M_PI / 180.0;
 
   /// `unwrap` false keeps every rotation on its shortest arc (for comparison).
   void Setup(const MeshTopology& topo, const Points& x0, const Points& x1, PoissonWeights weights,
@@ -47,7 +50,8 @@ public:
 
 private:
   Points Axis;                           // unit rotation axis per triangle
-  Eigen::VectorXd Angle;                 // rotation angle per triangle (after unwrapping)
+  Eigen::VectorXd Angle;                 // rotation angle per triangle, in [0, pi]
+  Eigen::VectorXd LongWeight;            // per triangle: 0 the short way round, 1 the long way (theta - 2 pi)
   // Per half-edge (column 3g + k): edge k of triangle g in S0, and S times it,
   // so a frame is (1 - t) e + t S e rotated by R(t): no matrix per triangle.
   Points Edge0, StretchedEdge0;

@@ -1,0 +1,96 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Continuity of each method in its poses (Metrics/Continuity.h): for one
+// pose pair, noise of k = 0.001, 0.01 and 0.05 mean edge lengths on the
+// target, the worst ratio and largest point move over seeds 1 to 5, one line
+// per method and k:
+//   continuity <mesh> <method> <k> ratio <r> max_point_change <c> worst_seed <s>
+//
+//   MeasureContinuity MESH SOURCE.ply TARGET.ply [METHOD...]
+// METHOD: Linear, LeastSquares, LeastSquaresUniformTree (the tree from the
+// connectivity alone), Paper, DeformationGradient, Refined, RefinedPlain (its
+// iterations without acceleration), RefinedPlain100 (100 of them) (default:
+// Linear, LeastSquares, DeformationGradient, Refined).
+#include "Continuity.h"
+#include "PlyMesh.h"
+
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+using namespace imorph;
+
+namespace
+{
+bool OptionsOf(const std::string& name, MorphOptions& o)
+{
+  o = MorphOptions();
+  if (name == "Linear")
+    o.MorphMethod = Method::Linear;
+  else if (name == "LeastSquares")
+    o.MorphMethod = Method::ShapeSpace;
+  else if (name == "LeastSquaresUniformTree")
+  {
+    o.MorphMethod = Method::ShapeSpace;
+    o.ArcWeighting = DualTree::ArcWeights::Uniform;
+  }
+  else if (name == "Paper")
+  {
+    o.MorphMethod = Method::ShapeSpace;
+    o.MorphReconstruction = Reconstruction::Paper;
+  }
+  else if (name == "DeformationGradient")
+    o.MorphMethod = Method::DeformationGradient;
+  else if (name == "Refined")
+    o.MorphMethod = Method::Refined;
+  else if (name == "RefinedPlain" || name == "RefinedPlain100")
+  {
+    o.MorphMethod = Method::Refined;
+    o.Refinement.AccelerationHistory = 0;
+    o.Refinement.Iterations = name == "RefinedPlain" ? o.Refinement.Iterations : 100;
+  }
+  else
+    return false;
+  return true;
+}
+}
+
+int main(int argc, char* argv[])
+{
+  if (argc < 4)
+  {
+    std::cerr << "usage: MeasureContinuity MESH SOURCE.ply TARGET.ply [METHOD...]\n";
+    return 2;
+  }
+  std::vector<std::string> methods(argv + 4, argv + argc);
+  if (methods.empty())
+  {
+    methods = { "Linear", "LeastSquares", "DeformationGradient", "Refined" };
+  }
+  try
+  {
+    const PlyMesh a = ReadPly(argv[2]), b = ReadPly(argv[3]);
+    for (const std::string& method : methods)
+    {
+      MorphOptions options;
+      if (!OptionsOf(method, options))
+      {
+        std::cerr << "unknown method " << method << "\n";
+        return 2;
+      }
+      for (double k : { 0.001, 0.01, 0.05 })
+      {
+        const ContinuityMeasure m = MeasureContinuity(a.X, b.X, a.Cells, options, k, 5);
+        std::printf("continuity %s %s %g ratio %.4g max_point_change %.4g worst_seed %d\n", argv[1], method.c_str(), k,
+          m.Ratio, m.MaxPointChange, m.WorstSeed);
+        std::fflush(stdout);
+      }
+    }
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,87 @@
+"""Continuity of each method in its poses (issue 17, Metrics/Continuity.h):
+MeasureContinuity on every real pair, its lines collected in continuity.csv,
+and the report's section and targets written from them.
+
+Noise of k mean edge lengths on the target, k = 0.001, 0.01, 0.05, the worst
+of seeds 1 to 5: the RMS output change over the RMS noise (the linear blend
+gives 0.5) and the largest move of one point, in mean edge lengths.
+"""
+import csv
+import os
+import subprocess
+
+# The methods measured, as MeasureContinuity names them, with their labels.
+METHODS = [("Refined", "Refined (default)"), ("RefinedPlain", "Refined, its iterations not accelerated"),
+           ("RefinedPlain100", "Refined, 100 iterations not accelerated"),
+           ("DeformationGradient", "DeformationGradient"),
+           ("LeastSquares", "ShapeSpace, the paper's tree"),
+           ("LeastSquaresUniformTree", "ShapeSpace, the stable tree"), ("Linear", "Linear")]
+FIELDS = ["mesh", "method", "k", "ratio", "max_point_change", "worst_seed"]
+# Targets: the default and DeformationGradient at every k; the stable tree at the smallest.
+BOUND = 0.8
+MOVE_BOUND = 0.2
+TREE_BOUND = 2.0
+
+
+def measure(build, out_csv, pairs, run):
+    """pairs: (mesh, source, target); run: the driver's subprocess runner.
+    Appends one row per mesh, method and k."""
+    new = not os.path.exists(out_csv)
+    with open(out_csv, "a", newline="") as f:
+        w = csv.writer(f)
+        if new:
+            w.writerow(FIELDS)
+        for mesh, source, target in pairs:
+            out = run([os.path.join(build, "bin", "MeasureContinuity"), mesh, source, target] +
+                      [m for m, _ in METHODS], stdout=subprocess.PIPE, text=True).stdout
+            for line in out.splitlines():
+                p = line.split()
+                if p and p[0] == "continuity":
+                    w.writerow([p[1], p[2], p[3], p[5], p[7], p[9]])
+            f.flush()
+
+
+def read(path):
+    with open(path) as f:
+        return [dict(r, k=float(r["k"]), ratio=float(r["ratio"]), max_point_change=float(r["max_point_change"]))
+                for r in csv.DictReader(f)]
+
+
+def section(rows):
+    """The report's lines and, separately, (label, value, bound) for each target."""
+    meshes = list(dict.fromkeys(r["mesh"] for r in rows))
+    ks = sorted({r["k"] for r in rows})
+    at = {(r["mesh"], r["method"], r["k"]): r for r in rows}
+    lines = ["", "## Continuity in the poses", "",
+             "Gaussian noise on the target (independent per coordinate, sigma = k mean edge lengths), the morph",
+             "at t = 0.5 in place, the worst of seeds 1 to 5 (`MeasureContinuity`, `Metrics/Continuity.h`): RMS",
+             "change of the output points over the RMS of the noise, and in brackets the largest move of one",
+             "point in mean edge lengths. The linear blend gives 0.5; a jump shows as a large ratio and move.", "",
+             "| mesh | method | " + " | ".join("k = %g" % k for k in ks) + " |",
+             "|---|---|" + "---|" * len(ks)]
+    targets = []
+    for mesh in meshes:
+        for method, label in METHODS:
+            cells = []
+            for k in ks:
+                r = at.get((mesh, method, k))
+                cells.append("%.3g (%.3g)" % (r["ratio"], r["max_point_change"]) if r else "-")
+                if r and method in ("Refined", "DeformationGradient"):
+                    targets.append(("%s %s continuity ratio at k = %g" % (mesh, label, k), r["ratio"], BOUND))
+                    if k == 0.01:
+                        targets.append(("%s %s largest point move at k = 0.01" % (mesh, label),
+                                        r["max_point_change"], MOVE_BOUND))
+                if r and method == "LeastSquaresUniformTree" and k == ks[0]:
+                    targets.append(("%s %s continuity ratio at k = %g" % (mesh, label, k), r["ratio"], TREE_BOUND))
+            lines.append("| %s | %s | %s |" % (mesh, label, " | ".join(cells)))
+    lines += ["", "The paper's tree is the minimum spanning tree of the dual graph weighted by the dihedral-angle",
+              "change between the poses: noise reorders nearly equal weights, so another tree, and with it another",
+              "reconstruction, is chosen. The stable tree (`ArcWeights` Uniform) depends on the connectivity alone;",
+              "what is left is the tree's lever: an error near the root moves everything beyond it.",
+              "",
+              "The refined morph minimises an energy of edge lengths alone. Its unaccelerated rows show what the",
+              "iterations do to a perturbation: few of them keep it (they start from the continuous deformation",
+              "gradient), many of them let it grow, because nearly isometric bendings of the mesh cost that energy",
+              "almost nothing, and noise picks among them. The acceleration, which gets further in as many",
+              "iterations, moves toward that sensitivity.", ""]
+    return lines, targets

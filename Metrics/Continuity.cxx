@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Continuity.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace imorph
+{
+namespace
+{
+// The frame the filter outputs at t: the morph carried along the rigid
+// motion between the poses (InterpolateRigidMotion, the default).
+Points InPlace(const Points& source, const Points& target, const Triangles& cells, const MorphOptions& options, double t)
+{
+  IsometricMorphCore core;
+  core.Setup(source, target, cells, options);
+  Points x = core.Evaluate(t).Positions;
+  core.Placement().Apply(t, x);
+  return x;
+}
+}
+
+double MeanEdgeLength(const MeshTopology& topo, const Points& x)
+{
+  double sum = 0.0;
+  for (const auto& e : topo.Edges)
+  {
+    sum += (x.col(e[1]) - x.col(e[0])).norm();
+  }
+  return topo.Edges.empty() ? 0.0 : sum / static_cast<double>(topo.Edges.size());
+}
+
+ContinuityMeasure MeasureContinuity(const Points& source, const Points& target, const Triangles& cells,
+  const MorphOptions& options, double k, int seeds, double t)
+{
+  const Points clean = InPlace(source, target, cells, options, t);
+  const double edge = MeanEdgeLength(MeshTopology::Build(static_cast<int>(target.cols()), cells), target);
+  ContinuityMeasure measure;
+  for (int seed = 1; seed <= seeds; ++seed)
+  {
+    std::mt19937 rng(static_cast<unsigned>(seed));
+    std::normal_distribution<double> normal(0.0, k * edge);
+    Points noise(3, target.cols());
+    for (Eigen::Index i = 0; i < noise.size(); ++i)
+    {
+      noise.data()[i] = normal(rng);
+    }
+    const Points change = InPlace(source, target + noise, cells, options, t) - clean;
+    const double ratio = std::sqrt(change.squaredNorm() / noise.squaredNorm());
+    if (ratio > measure.Ratio)
+    {
+      measure.Ratio = ratio;
+      measure.WorstSeed = seed;
+    }
+    measure.MaxPointChange = std::max(measure.MaxPointChange, change.colwise().norm().maxCoeff() / edge);
+  }
+  return measure;
+}
+}
