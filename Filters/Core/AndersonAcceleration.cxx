@@ -45,18 +45,21 @@ void AndersonAcceleration::Accelerate(const Points& x, Points& g)
   // The new differences replace the oldest column: dF = f - f_prev,
   // dG = g - g_prev; then f and g become the previous ones.
   const int c = this->Next;
-  auto df = this->ResidualChanges.col(c);
-  auto dg = this->ImageChanges.col(c);
-  df = (image - iterate) - this->PreviousResidual;
+  const Eigen::VectorXd df = (image - iterate) - this->PreviousResidual;
+  this->ResidualChanges.col(c) = df.cast<float>();
+  this->ImageChanges.col(c) = (image - this->PreviousImage).cast<float>();
   this->PreviousResidual += df; // now f
-  dg = image - this->PreviousImage;
   this->PreviousImage = image;
   this->Next = (this->Next + 1) % this->History;
   this->Count = std::min(this->Count + 1, this->History);
   const int m = this->Count;
-  // Gram column c against every stored difference, in one pass; dF_i . f
-  // follows from dF_i . f_prev (kept) plus dF_i . dF_c.
-  const Eigen::VectorXd column = this->ResidualChanges.leftCols(m).transpose() * df;
+  // Gram column c against every stored difference; dF_i . f follows from
+  // dF_i . f_prev (kept) plus dF_i . dF_c. Each sum in double, in one order.
+  Eigen::VectorXd column(m);
+  for (int i = 0; i < m; ++i)
+  {
+    column(i) = this->ResidualChanges.col(i).cast<double>().dot(df);
+  }
   for (int i = 0; i < m; ++i)
   {
     this->Gram(i, c) = this->Gram(c, i) = column(i);
@@ -78,7 +81,10 @@ void AndersonAcceleration::Accelerate(const Points& x, Points& g)
   const Eigen::VectorXd theta = gram.ldlt().solve(this->WithResidual.head(m));
   if (theta.allFinite())
   {
-    image.noalias() -= this->ImageChanges.leftCols(m) * theta;
+    for (int i = 0; i < m; ++i)
+    {
+      image.noalias() -= theta(i) * this->ImageChanges.col(i).cast<double>();
+    }
   }
 }
 }

@@ -39,11 +39,14 @@ private:
   int Next = 0;  // column of the next one
   bool HavePrevious = false;
   // The previous residual and image, flattened; the differences of the last
-  // History steps as columns (one pass over memory per product), with their
-  // Gram matrix and their products with the current residual kept up to
-  // date instead of recomputed.
+  // History steps as columns, with their Gram matrix and their products
+  // with the current residual kept up to date instead of recomputed. The
+  // differences are kept in single precision: they only weigh the
+  // combination (a relative error of 1e-7 in a correction that shrinks to
+  // nothing at the fixed point), and they are most of the refinement's
+  // memory beyond the mesh. The previous image, the fallback, stays exact.
   Eigen::VectorXd PreviousResidual, PreviousImage;
-  Eigen::MatrixXd ResidualChanges, ImageChanges;
+  Eigen::MatrixXf ResidualChanges, ImageChanges;
   Eigen::MatrixXd Gram;
   Eigen::VectorXd WithResidual;
 };

@@ -283,7 +283,12 @@ int main(int argc, char* argv[])
     {
       text = Mangle(rng, text);
     }
-    const size_t lines = static_cast<size_t>(std::count(text.begin(), text.end(), '\n')) + 1;
+    // Lines as the parser counts them: ended by LF, CR LF or a lone CR.
+    size_t lines = 1;
+    for (size_t i = 0; i < text.size(); ++i)
+    {
+      lines += text[i] == '\n' || (text[i] == '\r' && (i + 1 == text.size() || text[i + 1] != '\n'));
+    }
     try
     {
       std::istringstream in(text);
