@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 namespace imorph
@@ -48,6 +49,13 @@ ContinuityMeasure MeasureContinuity(const Points& source, const Points& target, 
     }
     const Points change = InPlace(source, target + noise, cells, options, t) - clean;
     const double ratio = std::sqrt(change.squaredNorm() / noise.squaredNorm());
+    if (!std::isfinite(ratio) || !change.allFinite())
+    {
+      // A failed frame is no continuity: it must not read as a small change.
+      measure.Ratio = measure.MaxPointChange = std::numeric_limits<double>::infinity();
+      measure.WorstSeed = seed;
+      return measure;
+    }
     if (ratio > measure.Ratio)
     {
       measure.Ratio = ratio;

@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <deque>
-#include <numeric>
 
 namespace imorph
 {
@@ -53,11 +52,13 @@ void DeformationGradientMorph::Setup(
   this->StretchedEdge0 = this->Edge0;
   Points omega = Points::Zero(3, m);
   Eigen::VectorXd angle = Eigen::VectorXd::Zero(m);
+  std::vector<bool> degenerate(m, false);
   for (int g = 0; g < m; ++g)
   {
     Eigen::Matrix3d f0, f1;
     if (!EdgeFrame(x0, topo.Cells[g], f0) || !EdgeFrame(x1, topo.Cells[g], f1))
     {
+      degenerate[g] = true;
       continue; // a degenerate triangle keeps J = I
     }
     const Eigen::Matrix3d j = f1 * f0.inverse();
@@ -80,37 +81,70 @@ void DeformationGradientMorph::Setup(
   }
 
   // Unwrap rotations near pi. Which way round pi a triangle turns (its
-  // rotation vector theta a or (theta - 2 pi) a) is decided breadth first
-  // over the dual graph, each triangle turning by more than BranchAngle
-  // taking whichever is closer to its parent's choice, so that neighbours go
-  // round pi the same way. Two things keep the frame continuous in the
-  // poses. The search starts from each component's lowest-numbered triangle
-  // and follows the connectivity alone, so noise on a pose cannot move the
-  // places where the choices meet. And the long way is taken in full only
-  // above UnwrapAngle: between LongWayFrom and it, the frame blends the two
-  // ways smoothly (LongWeight), so no triangle's frame jumps when its angle
-  // crosses a threshold.
+  // rotation vector theta a, or (theta - 2 pi) a the long way) is decided
+  // breadth first over the dual graph: each triangle turning by more than
+  // BranchAngle takes whichever way is closer to its parent's choice, so
+  // that neighbours go round pi the same way. Where the rotations pass pi
+  // and come back, no choice agrees everywhere, and the choices meet along a
+  // seam; to keep the frame continuous in the poses, the seam must not move
+  // with noise. So the search follows the connectivity alone, from each
+  // component's lowest-numbered triangle that turns by at most BranchAngle
+  // (a root turning by about pi would flip its axis under noise, and its
+  // whole component with it); a degenerate triangle, which has no rotation,
+  // hands its parent's choice on. And the long way is taken in full only
+  // above UnwrapAngle: between LongWayFrom and it the frame blends the two
+  // ways (LongWeight), so a triangle's frame does not jump when its own
+  // angle crosses a threshold. (Halfway through the blend, at t = 1/2, the
+  // two ways differ by a half turn and the blended triangle is flat: the
+  // seam's price, paid in a band of a few triangles instead of a jump.)
   std::vector<std::vector<int>> neighbours(m);
   for (const DualArc& arc : topo.Arcs)
   {
     neighbours[arc.TriangleA].push_back(arc.TriangleB);
     neighbours[arc.TriangleB].push_back(arc.TriangleA);
   }
-  std::vector<bool> longWay(m, false), seen(m, false);
+  std::vector<int> roots;
+  std::vector<bool> seen(m, false);
   std::deque<int> queue;
-  for (int start = 0; start < m; ++start)
+  for (int first = 0; first < m; ++first)
   {
-    if (seen[start])
+    if (seen[first])
     {
       continue;
     }
-    seen[start] = true;
-    queue.assign(1, start);
+    int root = -1;
+    seen[first] = true;
+    queue.assign(1, first);
     while (!queue.empty())
     {
       const int f = queue.front();
       queue.pop_front();
-      const Vec3 parent = longWay[f] ? Vec3(omega.col(f) - 2.0 * M_PI * omega.col(f) / angle[f]) : Vec3(omega.col(f));
+      if (!degenerate[f] && angle[f] <= BranchAngle && (root < 0 || f < root))
+      {
+        root = f;
+      }
+      for (int g : neighbours[f])
+      {
+        if (!seen[g])
+        {
+          seen[g] = true;
+          queue.push_back(g);
+        }
+      }
+    }
+    roots.push_back(root >= 0 ? root : first);
+  }
+  std::vector<bool> longWay(m, false);
+  Points reference = omega; // what a triangle's children compare their two ways with
+  std::fill(seen.begin(), seen.end(), false);
+  for (int root : roots)
+  {
+    seen[root] = true;
+    queue.assign(1, root);
+    while (!queue.empty())
+    {
+      const int f = queue.front();
+      queue.pop_front();
       for (int g : neighbours[f])
       {
         if (seen[g])
@@ -118,11 +152,16 @@ void DeformationGradientMorph::Setup(
           continue;
         }
         seen[g] = true;
-        if (unwrap && angle[g] > BranchAngle)
+        if (degenerate[g])
+        {
+          reference.col(g) = reference.col(f);
+        }
+        else if (unwrap && angle[g] > BranchAngle)
         {
           const Vec3 w = omega.col(g);
           const Vec3 other = w - 2.0 * M_PI * w / angle[g];
-          longWay[g] = (other - parent).squaredNorm() < (w - parent).squaredNorm();
+          longWay[g] = (other - reference.col(f)).squaredNorm() < (w - reference.col(f)).squaredNorm();
+          reference.col(g) = longWay[g] ? other : w;
         }
         queue.push_back(g);
       }

@@ -3,14 +3,13 @@
 // lengths on the target, the worst ratio of output change to noise over
 // seeds 1 to 5, and the largest move of one point.
 //
-// 1. The cause of the deformation gradient's jumps, on a strip twisted by a
-//    full turn: its middle turns by pi, its two ends by almost nothing, so
-//    which way round pi each triangle's rotation goes cannot agree along the
-//    whole strip, and the place where the choices meet (a seam) had to be
-//    put somewhere. It was put where the search for the choices reached
-//    last, from the least-rotated triangle: one end or the other, as noise
-//    decided. It now starts from the lowest-numbered triangle, follows the
-//    connectivity alone, and blends the two ways near the threshold.
+// 1. The deformation gradient's seam, on a strip twisted by a full turn: its
+//    middle turns by pi and its two ends by almost nothing, so which way
+//    round pi each triangle's rotation goes cannot agree along the whole
+//    strip, and the choices meet along a seam. The seam must stay where it
+//    is under noise: the decisions follow the connectivity from a fixed
+//    triangle, never from one that noise picks (such as the least-rotated
+//    triangle, which here is at either end).
 // 2. The default (Refined) on the bundled horse and elephant: a ratio of at
 //    most 0.8 at k = 0.001 and 0.01, and no point moving more than 0.2 mean
 //    edge lengths at k = 0.01.
@@ -79,12 +78,12 @@ struct Variant
 
 int main()
 {
-  // 1. The twisted strip. The seam stays where it is: the frame moves
-  // smoothly with the noise, no point by more than 0.05 of an edge (when the
-  // seam could move between the strip's two sides, 6 to 26 points moved
-  // more than 0.1 and the ratio was 53 to 236). Its ratio stays above the
-  // 0.8 of real meshes: the strip is all seam band. (The refined morph of a
-  // strip, whose dual graph is a tree, starts from the shape space instead.)
+  // 1. The twisted strip. With the seam in place the frame moves smoothly
+  // with the noise, no point by more than 0.05 of an edge; a seam that moves
+  // to the strip's other side moves points by most of an edge (ratio 53 to
+  // 236). The ratio stays above the 0.8 of real meshes: the strip is all
+  // seam band. (The refined morph of a strip, whose dual graph is a tree,
+  // starts from the shape space instead.)
   const Strip strip = TwistedStrip(60, 1.0);
   const ContinuityMeasure twisted =
     MeasureContinuity(strip.Source, strip.Target, strip.Cells, With(Method::DeformationGradient), 1e-3, 5);
