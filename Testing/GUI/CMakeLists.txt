@@ -34,49 +34,28 @@ function(isometricmorph_gui_command var script directory baseline)
     --test-threshold=0.05 --exit PARENT_SCOPE)
 endfunction()
 
-isometricmorph_gui_script(TestGUIMorph.xml.in "${CMAKE_CURRENT_BINARY_DIR}/TestGUIMorph.xml" 10)
-isometricmorph_gui_command(gui "${CMAKE_CURRENT_BINARY_DIR}/TestGUIMorph.xml"
-  "${PROJECT_BINARY_DIR}/Testing/Temporary" TestGUIMorph.png)
-add_test(NAME GUI.TestGUIMorph COMMAND ${gui})
+# GUI.<name>: the session of `template` stepped `steps` frames, compared
+# with the baseline. GUI.<mismatch>: the same session stopped after `wrong`
+# steps must be reported as a mismatch with that baseline, by the image
+# comparison itself (not a crash or a missing file). The GUI and the
+# pvpython image tests each open a window: they run alone.
+function(isometricmorph_gui_test name template steps baseline mismatch wrong)
+  set(base "${CMAKE_CURRENT_BINARY_DIR}/${name}")
+  isometricmorph_gui_script(${template} "${base}.xml" ${steps})
+  isometricmorph_gui_command(right "${base}.xml" "${PROJECT_BINARY_DIR}/Testing/Temporary" ${baseline})
+  add_test(NAME GUI.${name} COMMAND ${right})
+  isometricmorph_gui_script(${template} "${base}-${wrong}.xml" ${wrong})
+  isometricmorph_gui_command(stopped "${base}-${wrong}.xml" "${PROJECT_BINARY_DIR}/Testing/Temporary/mismatch"
+    ${baseline})
+  isometricmorph_add_checked_test(NAME GUI.${mismatch} EXPECT_FAILURE EXPECT "Failed Image Test" COMMAND ${stopped})
+  set_tests_properties(GUI.${name} GUI.${mismatch} PROPERTIES LABELS image RUN_SERIAL ON TIMEOUT 300)
+endfunction()
 
-# The comparison can fail: the same session stopped at 5 of the 20 steps
-# (t = 0.25) must be reported as a mismatch with the t = 0.5 baseline, by the
-# image comparison itself (not a crash or a missing file).
-isometricmorph_gui_script(TestGUIMorph.xml.in "${CMAKE_CURRENT_BINARY_DIR}/TestGUIMorph-t0.25.xml" 5)
-isometricmorph_gui_command(gui_mismatch "${CMAKE_CURRENT_BINARY_DIR}/TestGUIMorph-t0.25.xml"
-  "${PROJECT_BINARY_DIR}/Testing/Temporary/mismatch" TestGUIMorph.png)
-isometricmorph_add_checked_test(NAME GUI.mismatch-is-caught EXPECT_FAILURE
-  EXPECT "Failed Image Test"
-  COMMAND ${gui_mismatch})
-
-# A keyframe series played through the VCR toolbar.
-isometricmorph_gui_script(TestGUISequence.xml.in "${CMAKE_CURRENT_BINARY_DIR}/TestGUISequence.xml" 15)
-isometricmorph_gui_command(gui_sequence "${CMAKE_CURRENT_BINARY_DIR}/TestGUISequence.xml"
-  "${PROJECT_BINARY_DIR}/Testing/Temporary" TestGUISequence.png)
-add_test(NAME GUI.TestGUISequence COMMAND ${gui_sequence})
-# Stopped at 10 steps (keyframe 1, at time 1) it must not match the
-# in-between's baseline.
-isometricmorph_gui_script(TestGUISequence.xml.in "${CMAKE_CURRENT_BINARY_DIR}/TestGUISequence-t1.xml" 10)
-isometricmorph_gui_command(gui_sequence_mismatch "${CMAKE_CURRENT_BINARY_DIR}/TestGUISequence-t1.xml"
-  "${PROJECT_BINARY_DIR}/Testing/Temporary/mismatch" TestGUISequence.png)
-isometricmorph_add_checked_test(NAME GUI.sequence-mismatch-is-caught EXPECT_FAILURE
-  EXPECT "Failed Image Test"
-  COMMAND ${gui_sequence_mismatch})
-
-# A motion-capture clip opened through File > Open and played 120 frames.
-isometricmorph_gui_script(TestGUIMocap.xml.in "${CMAKE_CURRENT_BINARY_DIR}/TestGUIMocap.xml" 120)
-isometricmorph_gui_command(gui_mocap "${CMAKE_CURRENT_BINARY_DIR}/TestGUIMocap.xml"
-  "${PROJECT_BINARY_DIR}/Testing/Temporary" TestGUIMocap.png)
-add_test(NAME GUI.TestGUIMocap COMMAND ${gui_mocap})
-# Stopped at frame 60 it must not match frame 120's baseline.
-isometricmorph_gui_script(TestGUIMocap.xml.in "${CMAKE_CURRENT_BINARY_DIR}/TestGUIMocap-60.xml" 60)
-isometricmorph_gui_command(gui_mocap_mismatch "${CMAKE_CURRENT_BINARY_DIR}/TestGUIMocap-60.xml"
-  "${PROJECT_BINARY_DIR}/Testing/Temporary/mismatch" TestGUIMocap.png)
-isometricmorph_add_checked_test(NAME GUI.mocap-mismatch-is-caught EXPECT_FAILURE
-  EXPECT "Failed Image Test"
-  COMMAND ${gui_mocap_mismatch})
-
-# The GUI and the pvpython image test each open a window: keep them apart.
-set_tests_properties(GUI.TestGUIMorph GUI.mismatch-is-caught GUI.TestGUISequence GUI.sequence-mismatch-is-caught
-  GUI.TestGUIMocap GUI.mocap-mismatch-is-caught PROPERTIES
-  LABELS image RUN_SERIAL ON TIMEOUT 300)
+# The two-input filter: 10 of 20 steps reach t = 0.5; stopped at 5 (t = 0.25).
+isometricmorph_gui_test(TestGUIMorph TestGUIMorph.xml.in 10 TestGUIMorph.png mismatch-is-caught 5)
+# A keyframe series played through the VCR toolbar to time 1.5; stopped at
+# 10 steps (keyframe 1, at time 1).
+isometricmorph_gui_test(TestGUISequence TestGUISequence.xml.in 15 TestGUISequence.png sequence-mismatch-is-caught 10)
+# A motion-capture clip opened through File > Open and played 120 frames;
+# stopped at frame 60.
+isometricmorph_gui_test(TestGUIMocap TestGUIMocap.xml.in 120 TestGUIMocap.png mocap-mismatch-is-caught 60)
