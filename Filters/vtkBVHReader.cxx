@@ -33,9 +33,17 @@ struct vtkBVHReader::Internals
   std::unique_ptr<imorph::BVHMotion> Motion;
   std::string ReadFrom;
   std::filesystem::file_time_type WrittenAt; // the file's modification time then
-  /// The frame of each time step (NO_REST_POSE).
-  std::vector<int> StepFrames;
 };
+
+namespace
+{
+// Time steps of the motion: frames 0, stride, 2 stride, ... (none for a rest pose).
+int NumberOfSteps(const imorph::BVHMotion& motion, int stride, int restPose)
+{
+  const int frames = motion.NumberOfFrames();
+  return restPose != vtkBVHReader::NO_REST_POSE || frames == 0 ? 0 : (frames - 1) / stride + 1;
+}
+}
 
 //------------------------------------------------------------------------------
 vtkBVHReader::vtkBVHReader()
@@ -110,26 +118,20 @@ int vtkBVHReader::RequestInformation(vtkInformation*, vtkInformationVector**, vt
   // Every piece but 0 is empty: the skeleton is small, and one rank holding
   // it whole is what the morphs' parallel paths expect.
   outInfo->Set(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST(), 1);
-  Internals& in = *this->Internal;
-  in.StepFrames.clear();
   if (!this->ReadMotion())
   {
     return 0;
   }
-  const imorph::BVHMotion& motion = *in.Motion;
-  if (this->RestPose != NO_REST_POSE || motion.NumberOfFrames() == 0)
+  const imorph::BVHMotion& motion = *this->Internal->Motion;
+  const int steps = NumberOfSteps(motion, this->FrameStride, this->RestPose);
+  if (steps == 0)
   {
     return 1;
   }
-  std::vector<double> times;
-  for (int f = 0; f < motion.NumberOfFrames(); f += this->FrameStride)
+  std::vector<double> times(static_cast<size_t>(steps));
+  for (int k = 0; k < steps; ++k)
   {
-    in.StepFrames.push_back(f);
-    times.push_back(f * motion.FrameTime());
-    if (f > motion.NumberOfFrames() - this->FrameStride)
-    {
-      break; // f + stride would overflow past the clip
-    }
+    times[k] = static_cast<double>(k) * this->FrameStride * motion.FrameTime();
   }
   outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), times.data(), static_cast<int>(times.size()));
   const double range[2] = { times.front(), times.back() };
@@ -157,20 +159,21 @@ int vtkBVHReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInform
 
   // The frame: the time step at or before the requested time.
   int frame = this->RestPose == FIRST_FRAME && motion.NumberOfFrames() > 0 ? 0 : -1;
-  if (!in.StepFrames.empty())
+  const int steps = NumberOfSteps(motion, this->FrameStride, this->RestPose);
+  if (steps > 0)
   {
-    size_t step = 0;
+    int step = 0;
     if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
     {
       const double t = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
-      const double last = static_cast<double>(in.StepFrames.size() - 1);
+      const double last = steps - 1;
       // A tolerance of a millionth of a frame, so that a time computed as
       // f * FrameTime elsewhere lands on frame f.
       const double spacing = this->FrameStride * motion.FrameTime();
       const double k = std::floor(t / spacing + 1e-6);
-      step = !(k > 0.0) ? 0 : static_cast<size_t>(std::min(k, last)); // NaN: the first frame
+      step = !(k > 0.0) ? 0 : static_cast<int>(std::min(k, last)); // NaN: the first frame
     }
-    frame = in.StepFrames[step];
+    frame = step * this->FrameStride;
     output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), frame * motion.FrameTime());
   }
   const imorph::Points x = frame >= 0 ? motion.Pose(frame, this->Scale) : motion.ZeroPose(this->Scale);
@@ -193,6 +196,11 @@ int vtkBVHReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInform
   ids->SetName("JointId");
   ids->SetNumberOfValues(n);
   vtkNew<vtkCellArray> lines;
+  for (const imorph::Bone& bone : motion.Bones())
+  {
+    const vtkIdType ends[2] = { bone[0], bone[1] };
+    lines->InsertNextCell(2, ends);
+  }
   for (vtkIdType j = 0; j < n; ++j)
   {
     points->SetPoint(j, x(0, j), x(1, j), x(2, j));
@@ -200,11 +208,6 @@ int vtkBVHReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInform
     depth->SetValue(j, joints[j].Depth);
     parent->SetValue(j, joints[j].Parent);
     ids->SetValue(j, j);
-    if (joints[j].Parent >= 0)
-    {
-      const vtkIdType bone[2] = { joints[j].Parent, j };
-      lines->InsertNextCell(2, bone);
-    }
   }
   output->SetPoints(points);
   output->SetLines(lines);

@@ -75,7 +75,9 @@ public:
         return false;
       }
     } while (this->Line.empty());
-    words = this->RestOfLine();
+    words.swap(this->Line); // the frame's words are read once, not copied
+    this->Line.clear();
+    this->Index = 0;
     return true;
   }
 
@@ -85,16 +87,27 @@ public:
   /// A finite number, or an error naming the word and what it should be.
   double Number(const std::string& word, const std::string& what) const
   {
+    double value = 0.0;
+    if (!ParseNumber(word, value))
+    {
+      this->NotANumber(word, what);
+    }
+    return value;
+  }
+
+  [[noreturn]] void NotANumber(const std::string& word, const std::string& what) const
+  {
+    this->Fail(this->LineNumber, "'" + word + "' is not a number (" + what + ")");
+  }
+
+  /// Whether `word` is a finite number, into `value` (no locale: '.' always).
+  static bool ParseNumber(const std::string& word, double& value)
+  {
     const bool plus = word.size() > 1 && word[0] == '+' && (std::isdigit(static_cast<unsigned char>(word[1])) || word[1] == '.');
     const char* begin = word.data() + (plus ? 1 : 0);
     const char* end = word.data() + word.size();
-    double value = 0.0;
     const auto [stop, error] = std::from_chars(begin, end, value);
-    if (error != std::errc() || stop != end || !std::isfinite(value) || begin == end)
-    {
-      this->Fail(this->LineNumber, "'" + word + "' is not a number (" + what + ")");
-    }
-    return value;
+    return error == std::errc() && stop == end && std::isfinite(value) && begin != end;
   }
 
 private:
@@ -448,7 +461,13 @@ BVHMotion BVHMotion::Read(std::istream& in, const std::string& source)
     }
     for (size_t k = 0; k < c; ++k)
     {
-      motion.Values.push_back(words.Number(values[k], "frame " + std::to_string(f) + ", channel " + std::to_string(k + 1)));
+      // The message is made only for a bad value: this loop reads every value of the clip.
+      double value = 0.0;
+      if (!Words::ParseNumber(values[k], value))
+      {
+        words.NotANumber(values[k], "frame " + std::to_string(f) + ", channel " + std::to_string(k + 1));
+      }
+      motion.Values.push_back(value);
     }
   }
   if (words.NextLine(values))
