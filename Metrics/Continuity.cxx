@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Continuity.h"
 
+#include "PoseGeometry.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -24,12 +26,7 @@ Points InPlace(const Points& source, const Points& target, const Triangles& cell
 
 double MeanEdgeLength(const MeshTopology& topo, const Points& x)
 {
-  double sum = 0.0;
-  for (const auto& e : topo.Edges)
-  {
-    sum += (x.col(e[1]) - x.col(e[0])).norm();
-  }
-  return topo.Edges.empty() ? 0.0 : sum / static_cast<double>(topo.Edges.size());
+  return topo.Edges.empty() ? 0.0 : EdgeLengths(topo, x).mean();
 }
 
 ContinuityMeasure MeasureContinuity(const Points& source, const Points& target, const Triangles& cells,

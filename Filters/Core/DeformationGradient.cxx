@@ -229,18 +229,22 @@ const Points& DeformationGradientMorph::FrameEdges(const MeshTopology& topo, dou
     {
       // Rodrigues' rotation by t theta about the axis of (1 - t) e + t S e,
       // or by t (theta - 2 pi) the long way round, or a blend of the two.
+      // The long way's sine and cosine only where it is blended in (a few
+      // triangles at most): this runs every frame.
       const Vec3 axis = this->Axis.col(g);
       const double w = this->LongWeight[g];
-      const double shortAngle = t * this->Angle[g], longAngle = t * (this->Angle[g] - 2.0 * M_PI);
-      const double c = std::cos(w < 1.0 ? shortAngle : longAngle), s = std::sin(w < 1.0 ? shortAngle : longAngle);
-      const double cl = std::cos(longAngle), sl = std::sin(longAngle);
+      const bool blend = w > 0.0 && w < 1.0;
+      const double turn = t * (w < 1.0 ? this->Angle[g] : this->Angle[g] - 2.0 * M_PI);
+      const double c = std::cos(turn), s = std::sin(turn);
+      const double longTurn = blend ? t * (this->Angle[g] - 2.0 * M_PI) : 0.0;
+      const double cl = blend ? std::cos(longTurn) : 1.0, sl = blend ? std::sin(longTurn) : 0.0;
       for (int k = 0; k < 3; ++k)
       {
         const Vec3 v = (1.0 - t) * this->Edge0.col(3 * g + k) + t * this->StretchedEdge0.col(3 * g + k);
         const Vec3 across = axis.cross(v), along = axis.dot(v) * axis;
         const Vec3 turned = c * v + s * across + (1.0 - c) * along;
         edges.col(3 * g + k) =
-          w > 0.0 && w < 1.0 ? Vec3((1.0 - w) * turned + w * (cl * v + sl * across + (1.0 - cl) * along)) : turned;
+          blend ? Vec3((1.0 - w) * turned + w * (cl * v + sl * across + (1.0 - cl) * along)) : turned;
       }
     }
   });
