@@ -20,6 +20,7 @@ import csv
 import math
 import os
 import platform
+import shutil
 import subprocess
 import sys
 
@@ -653,6 +654,22 @@ def report_targets(missed):
     return 1 if missed else 0
 
 
+def optional(read, path):
+    """read(path) when the file exists, else None."""
+    return read(path) if os.path.exists(path) else None
+
+
+def rerun_part(out, report, name, measure_into):
+    """One part of the benchmark measured again into OUT/name (measure_into
+    writes it), then copied beside the report, which is regenerated after."""
+    os.makedirs(out, exist_ok=True)
+    fresh = os.path.join(out, name)
+    if os.path.exists(fresh):
+        os.remove(fresh)
+    measure_into(fresh)
+    shutil.copy(fresh, os.path.join(report, name))
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--build", default="build")
@@ -668,34 +685,19 @@ def main():
                    help="only the continuity measures; the rest of the report from REPORT's results.csv")
     a = p.parse_args()
     report = a.report or a.out
+    real_pairs = [(m, os.path.join(a.shared, s), os.path.join(a.shared, t)) for m, s, t in REAL]
     if a.report_only or a.parallel_frames or a.continuity:
         csv_dir = os.path.dirname(os.path.abspath(a.report_only)) if a.report_only else report
         if a.parallel_frames:
-            os.makedirs(a.out, exist_ok=True)
-            fresh = os.path.join(a.out, "parallel.csv")
-            if os.path.exists(fresh):
-                os.remove(fresh)
-            parallel_frames.measure(a.build, ROOT, fresh, parallel_frames.keyframes(a.shared, a.out, subdivide_poses),
-                                    ENV, run)
-            import shutil
-            shutil.copy(fresh, os.path.join(report, "parallel.csv"))
+            rerun_part(a.out, report, "parallel.csv", lambda csv: parallel_frames.measure(
+                a.build, ROOT, csv, parallel_frames.keyframes(a.shared, a.out, subdivide_poses), ENV, run))
         if a.continuity:
-            os.makedirs(a.out, exist_ok=True)
-            fresh = os.path.join(a.out, "continuity.csv")
-            if os.path.exists(fresh):
-                os.remove(fresh)
-            continuity.measure(a.build, fresh, [(m, os.path.join(a.shared, s), os.path.join(a.shared, t))
-                                                for m, s, t in REAL], run)
-            import shutil
-            shutil.copy(fresh, os.path.join(report, "continuity.csv"))
+            rerun_part(a.out, report, "continuity.csv", lambda csv: continuity.measure(a.build, csv, real_pairs, run))
         rows = read_rows(a.report_only or os.path.join(csv_dir, "results.csv"))
-        scaling = os.path.join(csv_dir, "scaling.csv")
-        parallel = os.path.join(csv_dir, "parallel.csv")
-        smooth = os.path.join(csv_dir, "continuity.csv")
         return report_targets(write_report(rows, report, "./run.sh bench",
-                                           read_scaling(scaling) if os.path.exists(scaling) else None,
-                                           parallel_frames.read(parallel) if os.path.exists(parallel) else None,
-                                           continuity.read(smooth) if os.path.exists(smooth) else None))
+                                           optional(read_scaling, os.path.join(csv_dir, "scaling.csv")),
+                                           optional(parallel_frames.read, os.path.join(csv_dir, "parallel.csv")),
+                                           optional(continuity.read, os.path.join(csv_dir, "continuity.csv"))))
     os.makedirs(a.out, exist_ok=True)
     results = os.path.join(a.out, "results.csv")
     scaling = os.path.join(a.out, "scaling.csv")
@@ -718,12 +720,11 @@ def main():
         continuity.measure(a.build, smooth, [(m, os.path.join(a.data, s), os.path.join(a.data, t))
                                              for m, s, t in QUICK[:1]], run)
     else:
-        for mesh, s, t in REAL:
+        for mesh, source, target in real_pairs:
             for meth in METHODS:
-                measure(a.build, results, mesh, os.path.join(a.shared, s), os.path.join(a.shared, t), meth, 20)
-            sweep(a.build, results, mesh, os.path.join(a.shared, s), os.path.join(a.shared, t), 20)
-        elephant = [os.path.join(a.shared, REAL[3][1]), os.path.join(a.shared, REAL[3][2])]
-        measure(a.build, results, "elephant", *elephant, "LeastSquares", 20, solver="ldlt")
+                measure(a.build, results, mesh, source, target, meth, 20)
+            sweep(a.build, results, mesh, source, target, 20)
+        measure(a.build, results, *real_pairs[3], "LeastSquares", 20, solver="ldlt")  # the elephant
         for mesh, levels in SUBDIVIDED:
             src, tgt = subdivide(a.shared, a.out, mesh, levels)
             for meth in ["Linear", "LeastSquares", "DeformationGradient", "Refined"]:
@@ -738,8 +739,7 @@ def main():
                                            for m, levels in SUBDIVIDED], SCALING_ROUNDS, 20)
         parallel_frames.measure(a.build, ROOT, parallel, parallel_frames.keyframes(a.shared, a.out, subdivide_poses),
                                 ENV, run)
-        continuity.measure(a.build, smooth, [(m, os.path.join(a.shared, s), os.path.join(a.shared, t))
-                                             for m, s, t in REAL], run)
+        continuity.measure(a.build, smooth, real_pairs, run)
     rows = read_rows(results)
     expected = {(m, meth) for m, _, _ in (QUICK if a.quick else REAL) for meth in METHODS}
     missing = expected - {(r["mesh"], r["method"]) for r in rows}
@@ -747,11 +747,9 @@ def main():
         print("missing results:", sorted(missing))
         return 1
     rounds = read_scaling(scaling)
-    smooth_rows = continuity.read(smooth) if os.path.exists(smooth) else []
-    missed = write_report(rows, report, "./run.sh bench", rounds,
-                          parallel_frames.read(parallel) if os.path.exists(parallel) else None, smooth_rows)
+    smooth_rows = optional(continuity.read, smooth) or []
+    missed = write_report(rows, report, "./run.sh bench", rounds, optional(parallel_frames.read, parallel), smooth_rows)
     if not a.quick:
-        import shutil
         for done in (results, scaling, parallel, smooth):
             shutil.copy(done, os.path.join(report, os.path.basename(done)))
     print("benchmark: %d results parsed, %d scaling rounds, %d continuity rows, %d targets missed" % (
