@@ -12,16 +12,10 @@ import numpy as np
 from paraview.simple import *
 from vtk.util.numpy_support import vtk_to_numpy
 
+from checks import expect, failures
+
 plugin, clip = sys.argv[1:3]
 LoadPlugin(plugin, remote=False, ns=globals())
-
-failures = []
-
-
-def expect(ok, what):
-    if not ok:
-        failures.append(what)
-        print("FAILED:", what)
 
 
 reader = OpenDataFile(clip)

@@ -6,16 +6,10 @@ import sys
 from paraview import servermanager
 from paraview.simple import *
 
+from checks import expect, failures
+
 plugin, data = sys.argv[1], sys.argv[2]
 LoadPlugin(plugin, remote=False, ns=globals())
-
-failures = []
-
-
-def expect(ok, what):
-    if not ok:
-        failures.append(what)
-        print("FAILED:", what)
 
 
 a = PLYReader(FileNames=[data + "/horse-gallop-0001.ply"])

@@ -11,19 +11,12 @@ import sys
 from paraview import servermanager, smtesting
 from paraview.simple import *
 
+from checks import expect, failures
 from horse_view import horse_view
 from paraview.vtk.util.numpy_support import vtk_to_numpy
 
 smtesting.ProcessCommandLineArguments()
 LoadPlugin(sys.argv[1], remote=False, ns=globals())
-
-failures = []
-
-
-def expect(ok, what):
-    if not ok:
-        failures.append(what)
-        print("FAILED:", what)
 
 
 frames = ["horse-gallop-%04d.ply" % k for k in (1, 10, 20, 30, 40)]
