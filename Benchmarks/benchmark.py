@@ -11,6 +11,8 @@ the scaling rounds, frames in parallel and continuity from scaling.csv,
 parallel.csv and continuity.csv beside it, when present). --parallel-frames
 reruns only the frames in parallel (parallel_frames.py), --continuity only
 the continuity measures (continuity.py), and regenerates the report with them.
+--refined-variants N:H:W,... measures only those Refined variants on the real
+pairs and puts their rows in place of the same variants' in results.csv.
 
 The exit code is 1 when a target in the report is missed (each one printed;
 in quick mode they are printed only).
@@ -34,10 +36,15 @@ METHODS = ["Linear", "LeastSquares", "DeformationGradient", "Paper", "Refined"]
 # methods. Other histories at the default iterations show what they lose.
 PLAIN_SWEEP = [1, 3, 5, 10, 30, 100]
 ACCELERATED_SWEEP = [3, 5, 8, 15, 20, 30]
-SWEEP = ([(n, 0, 0.0) for n in PLAIN_SWEEP] + [(n, 5, 0.0) for n in ACCELERATED_SWEEP] +
-         [(11, 5, 0.1), (11, 2, 0.0), (11, 3, 0.0), (11, 8, 0.0)])
 DEFAULT_ITERATIONS = 11
 DEFAULT_ACCELERATION = 5
+SWEEP = ([(n, 0, 0.0) for n in PLAIN_SWEEP] + [(n, 5, 0.0) for n in ACCELERATED_SWEEP] +
+         [(11, 5, 0.1), (11, 2, 0.0), (11, 3, 0.0), (11, 8, 0.0)])
+# On the real pairs the plain iteration also runs to N = 300: the best
+# setting's error lies beyond plain N = 100's, and its normals are compared
+# with the plain iteration's at the same error, which needs plain points on
+# both sides of it (else the nearest, at a larger error, is all there is).
+REAL_SWEEP = SWEEP + [(300, 0, 0.0)]
 # The best optimisation-based method we know, GOAST's NRIC (Sassen et al.
 # 2020: edge lengths and dihedral angles blended linearly, then Gauss-Newton),
 # as measured on this machine for issue 15: RMS edge error at t = 0.5, and
@@ -659,6 +666,25 @@ def optional(read, path):
     return read(path) if os.path.exists(path) else None
 
 
+def merge_rows(results, added):
+    """Replaces the rows of `results` that `added` measured again (same mesh,
+    method and Refined variant) by the new ones, then removes `added`."""
+    def key(row):
+        return tuple(row[k] for k in ("mesh", "method", "iterations", "acceleration", "normal_weight", "solver"))
+    with open(results, newline="") as f:
+        reader = csv.DictReader(f)
+        fields, rows = reader.fieldnames, list(reader)
+    with open(added, newline="") as f:
+        fresh = list(csv.DictReader(f))
+    replaced = {key(r) for r in fresh}
+    kept = [r for r in rows if key(r) not in replaced]
+    with open(results, "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=fields, lineterminator="\n")
+        writer.writeheader()
+        writer.writerows(kept + fresh)
+    os.remove(added)
+
+
 def rerun_part(out, report, name, measure_into):
     """One part of the benchmark measured again into OUT/name (measure_into
     writes it), then copied beside the report, which is regenerated after."""
@@ -683,11 +709,20 @@ def main():
                    help="only the frames-in-parallel runs; the rest of the report from REPORT's results.csv")
     p.add_argument("--continuity", action="store_true",
                    help="only the continuity measures; the rest of the report from REPORT's results.csv")
+    p.add_argument("--refined-variants", metavar="N:H:W,...",
+                   help="only these Refined variants (iterations, Anderson history, normal pull) on the real pairs; "
+                        "their rows replace those of the same variant in REPORT's results.csv")
     a = p.parse_args()
     report = a.report or a.out
     real_pairs = [(m, os.path.join(a.shared, s), os.path.join(a.shared, t)) for m, s, t in REAL]
-    if a.report_only or a.parallel_frames or a.continuity:
+    if a.report_only or a.parallel_frames or a.continuity or a.refined_variants:
         csv_dir = os.path.dirname(os.path.abspath(a.report_only)) if a.report_only else report
+        if a.refined_variants:
+            variants = [tuple(t(v) for t, v in zip((int, int, float), item.split(":")))
+                        for item in a.refined_variants.split(",")]
+            rerun_part(a.out, report, "variants.csv", lambda csv_path: [
+                sweep(a.build, csv_path, mesh, source, target, 20, variants) for mesh, source, target in real_pairs])
+            merge_rows(os.path.join(report, "results.csv"), os.path.join(report, "variants.csv"))
         if a.parallel_frames:
             rerun_part(a.out, report, "parallel.csv", lambda csv: parallel_frames.measure(
                 a.build, ROOT, csv, parallel_frames.keyframes(a.shared, a.out, subdivide_poses), ENV, run))
@@ -723,7 +758,7 @@ def main():
         for mesh, source, target in real_pairs:
             for meth in METHODS:
                 measure(a.build, results, mesh, source, target, meth, 20)
-            sweep(a.build, results, mesh, source, target, 20)
+            sweep(a.build, results, mesh, source, target, 20, REAL_SWEEP)
         measure(a.build, results, *real_pairs[3], "LeastSquares", 20, solver="ldlt")  # the elephant
         for mesh, levels in SUBDIVIDED:
             src, tgt = subdivide(a.shared, a.out, mesh, levels)
