@@ -81,9 +81,15 @@ void AndersonAcceleration::Accelerate(const Points& x, Points& g)
   const Eigen::VectorXd theta = gram.ldlt().solve(this->WithResidual.head(m));
   if (theta.allFinite())
   {
+    // The combined iterate x_ = x - dX theta and image g_ = g - dG theta
+    // (dX = dG - dF), then x_ + beta (g_ - x_) = g_ - (1 - beta) f_, where
+    // f_ = f - dF theta is the combined residual.
+    const double keep = 1.0 - Relaxation;
+    image.noalias() -= keep * this->PreviousResidual;
     for (int i = 0; i < m; ++i)
     {
-      image.noalias() -= theta(i) * this->ImageChanges.col(i).cast<double>();
+      image.noalias() -= theta(i) *
+        (this->ImageChanges.col(i).cast<double>() - keep * this->ResidualChanges.col(i).cast<double>());
     }
   }
 }

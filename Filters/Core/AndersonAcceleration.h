@@ -5,6 +5,8 @@
 // SIGGRAPH 2018). From the last few iterates and their images it takes the
 // affine combination of the images whose residual G(x) - x is least, which
 // removes much of the slow, smooth error that plain local/global steps leave.
+// The next iterate goes past that combined image, along the combined step,
+// by the relaxation factor (Walker and Ni's mixing parameter beta).
 // The combination's coefficients sum to one, so quantities every iterate
 // shares (the pieces' centroids) are kept. Every sum runs in a fixed order:
 // the result never depends on the thread count.
@@ -32,6 +34,13 @@ public:
 
   /// Forgets the history (after a rejected step).
   void Restart();
+
+  /// How far past the combined image the next iterate goes: x_ + beta (g_ - x_)
+  /// from the combined iterate x_ and image g_. Over-relaxing the smooth
+  /// error the combination leaves: at the refinement's default steps, 1.5
+  /// lowers the edge error on every real pair (the benchmark report); from
+  /// about 1.8 the horse meets combinations the safeguard must reject.
+  static constexpr double Relaxation = 1.5;
 
 private:
   int History;

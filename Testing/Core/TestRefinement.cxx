@@ -80,13 +80,14 @@ int main()
     previous = rms;
   }
 
-  // The default (accelerated) iterations reach the error of 30 plain ones:
-  // asserted against the plain run and as an absolute bound just above the
-  // error measured when it was set (horse 0.003402, cactus 5.431e-5).
+  // The default (accelerated, over-relaxed) iterations reach the error of 30
+  // plain ones: asserted against the plain run and as an absolute bound just
+  // above the error measured when it was set (horse 0.003306, cactus
+  // 5.414e-5; without the relaxation the horse's is 0.003397).
   {
     const RefinementOptions defaults;
     for (const auto& [name, a, b, bound] :
-      { std::make_tuple("horse", &horse, &gallop, 0.00342), std::make_tuple("cactus", &cactus0, &cactus1, 5.5e-5) })
+      { std::make_tuple("horse", &horse, &gallop, 0.00333), std::make_tuple("cactus", &cactus0, &cactus1, 5.45e-5) })
     {
       const double accelerated = RmsAtHalf(*a, *b, Refined(defaults.Iterations));
       const double plain = RmsAtHalf(*a, *b, Refined(30, 0.0, 0));
@@ -96,14 +97,14 @@ int main()
     }
   }
 
-  // The safeguard: on the hand, 30 accelerated iterations meet combinations
+  // The safeguard: on the camel, 30 accelerated iterations meet combinations
   // that raise the energy; each is rejected for the plain step, so the
   // energy at every step's start never rises.
   {
-    const PlyMesh hand0 = ReadPly(test::DataFile("hand-0.ply"));
-    const PlyMesh hand1 = ReadPly(test::DataFile("hand-20.ply"));
+    const PlyMesh camel0 = ReadPly(test::DataFile("camel-01.ply"));
+    const PlyMesh camel1 = ReadPly(test::DataFile("camel-02.ply"));
     IsometricMorphCore pair;
-    pair.Setup(hand0.X, hand1.X, hand0.Cells, Refined(0));
+    pair.Setup(camel0.X, camel1.X, camel0.Cells, Refined(0));
     const Eigen::VectorXd l0 = EdgeLengths(pair.Topology(), pair.Source());
     const Eigen::VectorXd l1 = EdgeLengths(pair.Topology(), pair.AlignedTarget());
     DeformationGradientMorph start;
@@ -113,8 +114,8 @@ int main()
     Points x = 0.5 * (pair.Source() + pair.AlignedTarget());
     const RefinementReport report =
       RefineFromDeformationGradient(pair.Topology(), start, 0.5 * (l0 + l1), Points(), 0.5, refine, x);
-    std::cout << "hand, 30 accelerated iterations: " << report.RejectedSteps << " steps rejected\n";
-    test::Check(report.RejectedSteps >= 1, "hand: the safeguard rejects at least one accelerated step");
+    std::cout << "camel, 30 accelerated iterations: " << report.RejectedSteps << " steps rejected\n";
+    test::Check(report.RejectedSteps >= 1, "camel: the safeguard rejects at least one accelerated step");
     bool falling = true;
     for (size_t k = 1; k < report.Energies.size(); ++k)
     {
@@ -124,7 +125,7 @@ int main()
         falling = false;
       }
     }
-    test::Check(falling && report.Energies.size() == 29, "hand: the energy never rises over the 29 steps from points");
+    test::Check(falling && report.Energies.size() == 29, "camel: the energy never rises over the 29 steps from points");
   }
 
   // Determinism: t = 0.5 is the same whatever came before, and whatever the
