@@ -257,7 +257,8 @@ public:
    * REFINED only: how many past iterations the Anderson acceleration of the
    * refinement combines. Default 5; 0 runs the plain local/global
    * iterations, which need several times more iterations for the same
-   * accuracy (see the benchmark report). An accelerated step that raises the
+   * accuracy (see the benchmark report). Each accelerated step goes 1.5
+   * times as far as the combination. An accelerated step that raises the
    * energy is replaced by the plain one, so the energy never rises.
    */
   vtkSetClampMacro(AccelerationHistory, int, 0, 20);
