@@ -272,8 +272,8 @@ def quality_sections(rows, meshes, real):
               "From the deformation-gradient frame's triangles (N = 0 is DeformationGradient with the",
               "refinement's uniform weights), N as-rigid-as-possible local/global iterations toward the",
               "triangles with the interpolated lengths. \"AA5\" combines each step with the last 5 by Anderson",
-              "acceleration (with the safeguard that rejects a combination raising the energy); \"plain\" is the",
-              "classic iteration; \"pull 0.1\" adds the soft pull of each normal toward its SLERP. The default is",
+              "acceleration, over-relaxed by 1.5 (with the safeguard that rejects a combination raising the",
+              "energy); \"plain\" is the classic iteration; \"pull 0.1\" adds the soft pull of each normal toward its SLERP. The default is",
               "N = %d, AA%d." % (DEFAULT_ITERATIONS, DEFAULT_ACCELERATION), "",
               "| mesh | variant | RMS | 99th pct | max | Q/Q* | mean normal (deg) | area drift | volume drift | frame (ms) | frame / normals |",
               "|---|---|---|---|---|---|---|---|---|---|---|"]
@@ -668,20 +668,25 @@ def optional(read, path):
 
 def merge_rows(results, added):
     """Replaces the rows of `results` that `added` measured again (same mesh,
-    method and Refined variant) by the new ones, then removes `added`."""
+    method and Refined variant) by the new ones, then removes `added`. The
+    merged rows go to a new file that replaces `results` only when complete."""
     def key(row):
         return tuple(row[k] for k in ("mesh", "method", "iterations", "acceleration", "normal_weight", "solver"))
     with open(results, newline="") as f:
         reader = csv.DictReader(f)
         fields, rows = reader.fieldnames, list(reader)
     with open(added, newline="") as f:
-        fresh = list(csv.DictReader(f))
+        reader = csv.DictReader(f)
+        if reader.fieldnames != fields:
+            raise ValueError("%s: columns differ from %s" % (added, results))
+        fresh = list(reader)
     replaced = {key(r) for r in fresh}
-    kept = [r for r in rows if key(r) not in replaced]
-    with open(results, "w", newline="") as f:
+    merged = results + ".merging"
+    with open(merged, "w", newline="") as f:
         writer = csv.DictWriter(f, fieldnames=fields, lineterminator="\n")
         writer.writeheader()
-        writer.writerows(kept + fresh)
+        writer.writerows([r for r in rows if key(r) not in replaced] + fresh)
+    os.replace(merged, results)
     os.remove(added)
 
 
@@ -718,8 +723,13 @@ def main():
     if a.report_only or a.parallel_frames or a.continuity or a.refined_variants:
         csv_dir = os.path.dirname(os.path.abspath(a.report_only)) if a.report_only else report
         if a.refined_variants:
-            variants = [tuple(t(v) for t, v in zip((int, int, float), item.split(":")))
-                        for item in a.refined_variants.split(",")]
+            if not os.path.exists(os.path.join(report, "results.csv")):
+                p.error("--refined-variants: no results.csv in %s to put the rows in" % report)
+            try:
+                variants = [(int(n), int(h), float(w)) for n, h, w in
+                            (item.split(":") for item in a.refined_variants.split(","))]
+            except ValueError:
+                p.error("--refined-variants: expected N:H:W,... such as 300:0:0, got %s" % a.refined_variants)
             rerun_part(a.out, report, "variants.csv", lambda csv_path: [
                 sweep(a.build, csv_path, mesh, source, target, 20, variants) for mesh, source, target in real_pairs])
             merge_rows(os.path.join(report, "results.csv"), os.path.join(report, "variants.csv"))

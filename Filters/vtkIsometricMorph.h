@@ -257,9 +257,10 @@ public:
    * REFINED only: how many past iterations the Anderson acceleration of the
    * refinement combines. Default 5; 0 runs the plain local/global
    * iterations, which need several times more iterations for the same
-   * accuracy (see the benchmark report). Each accelerated step goes 1.5
-   * times as far as the combination. An accelerated step that raises the
-   * energy is replaced by the plain one, so the energy never rises.
+   * accuracy (see the benchmark report). Each accelerated step is
+   * over-relaxed: it goes 1.5 times as far as the combination's own step.
+   * An accelerated step that raises the energy is replaced by the plain
+   * one, so the energy never rises.
    */
   vtkSetClampMacro(AccelerationHistory, int, 0, 20);
   vtkGetMacro(AccelerationHistory, int);

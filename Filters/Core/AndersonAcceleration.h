@@ -7,8 +7,9 @@
 // removes much of the slow, smooth error that plain local/global steps leave.
 // The next iterate goes past that combined image, along the combined step,
 // by the relaxation factor (Walker and Ni's mixing parameter beta).
-// The combination's coefficients sum to one, so quantities every iterate
-// shares (the pieces' centroids) are kept. Every sum runs in a fixed order:
+// The combination's coefficients sum to one, so quantities that every
+// iterate and every image share (the pieces' centroids, pinned points) are
+// kept. Every sum runs in a fixed order:
 // the result never depends on the thread count.
 #ifndef imorph_AndersonAcceleration_h
 #define imorph_AndersonAcceleration_h
@@ -36,10 +37,10 @@ public:
   void Restart();
 
   /// How far past the combined image the next iterate goes: x_ + beta (g_ - x_)
-  /// from the combined iterate x_ and image g_. Over-relaxing the smooth
-  /// error the combination leaves: at the refinement's default steps, 1.5
-  /// lowers the edge error on every real pair (the benchmark report); from
-  /// about 1.8 the horse meets combinations the safeguard must reject.
+  /// from the combined iterate x_ and image g_. Over-relaxed, because the
+  /// error the combination leaves is smooth and shrinks slowly, step after
+  /// step, in the same direction; too far, and combinations start to raise
+  /// the energy (then the safeguard rejects them).
   static constexpr double Relaxation = 1.5;
 
 private:
@@ -50,10 +51,10 @@ private:
   // The previous residual and image, flattened; the differences of the last
   // History steps as columns, with their Gram matrix and their products
   // with the current residual kept up to date instead of recomputed. The
-  // differences are kept in single precision: they only weigh the
-  // combination (a relative error of 1e-7 in a correction that shrinks to
-  // nothing at the fixed point), and they are most of the refinement's
-  // memory beyond the mesh. The previous image, the fallback, stays exact.
+  // differences are kept in single precision: they weigh the combination
+  // and form its correction, where a relative error of 1e-7 is of a
+  // correction that shrinks to nothing at the fixed point; and they are
+  // most of the refinement's memory beyond the mesh. The previous image, the fallback, stays exact.
   Eigen::VectorXd PreviousResidual, PreviousImage;
   Eigen::MatrixXf ResidualChanges, ImageChanges;
   Eigen::MatrixXd Gram;

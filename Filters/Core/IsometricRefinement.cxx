@@ -92,7 +92,8 @@ double LocalStepAt(const MeshTopology& topo, const Eigen::VectorXd& lengths, con
 // deformation gradient's frame): the first local step reads them in place,
 // in the buffer that then holds every step's edges (each triangle's edges
 // are read before they are overwritten). With acceleration, each step's
-// image is combined with the previous ones (AndersonAcceleration); a
+// image is combined with the previous ones, and the next iterate goes past
+// the combination by the relaxation factor (AndersonAcceleration); a
 // combination that raises the energy above the last accepted iterate's is
 // rejected for the plain image it replaced (the safeguard), so the energy
 // never rises. The last step is always plain.

@@ -59,11 +59,11 @@ void CheckAbsolute(const Pair& p, const PlyMesh& a, const PlyMesh& b)
 int main()
 {
   const Pair pairs[] = {
-    { "horse", "horse-gallop-0001.ply", "horse-gallop-0020.ply", 0.30, 0.0, 0.0041, 0.037 },
-    { "elephant", "elephant-pose-reference.ply", "elephant-pose-2.ply", 0.35, 0.0, 0.0023, 0.0100 },
+    { "horse", "horse-gallop-0001.ply", "horse-gallop-0020.ply", 0.30, 0.0, 0.0040, 0.037 },
+    { "elephant", "elephant-pose-reference.ply", "elephant-pose-2.ply", 0.35, 0.0, 0.0022, 0.0100 },
     { "cactus", "cactus-0.ply", "cactus-18.ply", 0.15, 0.5, 0.000065, 0.00051 },
-    { "hand", "hand-0.ply", "hand-20.ply", 0.35, 0.0, 0.0038, 0.0146 },
-    { "camel", "camel-01.ply", "camel-02.ply", 0.35, 0.0, 0.0038, 0.0144 },
+    { "hand", "hand-0.ply", "hand-20.ply", 0.35, 0.0, 0.0036, 0.0146 },
+    { "camel", "camel-01.ply", "camel-02.ply", 0.35, 0.0, 0.0035, 0.0144 },
   };
   for (const Pair& p : pairs)
   {
