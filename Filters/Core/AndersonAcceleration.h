@@ -9,8 +9,8 @@
 // by the relaxation factor (Walker and Ni's mixing parameter beta).
 // The combination's coefficients sum to one, so quantities that every
 // iterate and every image share (the pieces' centroids, pinned points) are
-// kept. Every sum runs in a fixed order:
-// the result never depends on the thread count.
+// kept. Every sum runs in a fixed order: the result never depends on the
+// thread count.
 #ifndef imorph_AndersonAcceleration_h
 #define imorph_AndersonAcceleration_h
 
@@ -54,7 +54,8 @@ private:
   // differences are kept in single precision: they weigh the combination
   // and form its correction, where a relative error of 1e-7 is of a
   // correction that shrinks to nothing at the fixed point; and they are
-  // most of the refinement's memory beyond the mesh. The previous image, the fallback, stays exact.
+  // most of the refinement's memory beyond the mesh. The previous image,
+  // the fallback, stays exact.
   Eigen::VectorXd PreviousResidual, PreviousImage;
   Eigen::MatrixXf ResidualChanges, ImageChanges;
   Eigen::MatrixXd Gram;
