@@ -31,13 +31,36 @@ bool EdgeFrame(const Points& x, const Triangle& c, Eigen::Matrix3d& frame)
   return true;
 }
 
+// The rotation of a's polar decomposition a = R S (the nearest rotation to
+// a), and S, symmetric, if asked for.
+Eigen::Matrix3d RotationFactor(const Eigen::Matrix3d& a, Eigen::Matrix3d* stretch = nullptr)
+{
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(a, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
+  if ((svd.matrixU() * svd.matrixV().transpose()).determinant() < 0.0)
+  {
+    d(2, 2) = -1.0;
+  }
+  if (stretch)
+  {
+    *stretch = svd.matrixV() * d * svd.singularValues().asDiagonal() * svd.matrixV().transpose();
+  }
+  return svd.matrixU() * d * svd.matrixV().transpose();
 }
 
-void DeformationGradientMorph::Setup(
-  const MeshTopology& topo, const Points& x0, const Points& x1, PoissonWeights weights, bool unwrap)
+}
+
+void DeformationGradientMorph::Setup(const MeshTopology& topo, const Points& x0, const Points& x1,
+  PoissonWeights weights, double smoothing, bool unwrap)
 {
   const int m = static_cast<int>(topo.Cells.size());
   const int n = topo.NumberOfPoints;
+  std::vector<std::vector<int>> neighbours(m);
+  for (const DualArc& arc : topo.Arcs)
+  {
+    neighbours[arc.TriangleA].push_back(arc.TriangleB);
+    neighbours[arc.TriangleB].push_back(arc.TriangleA);
+  }
   // Per half-edge the edge in S0 and S times it (S = I for a degenerate
   // triangle); per triangle its rotation vector, unwrapped below.
   this->Edge0.resize(3, 3 * m);
@@ -50,8 +73,8 @@ void DeformationGradientMorph::Setup(
     }
   }
   this->StretchedEdge0 = this->Edge0;
-  Points omega = Points::Zero(3, m);
-  Eigen::VectorXd angle = Eigen::VectorXd::Zero(m);
+  std::vector<Eigen::Matrix3d> gradient(m, Eigen::Matrix3d::Identity());
+  Eigen::VectorXd area = Eigen::VectorXd::Zero(m); // in S0; 0 for a degenerate triangle
   std::vector<bool> degenerate(m, false);
   for (int g = 0; g < m; ++g)
   {
@@ -61,16 +84,33 @@ void DeformationGradientMorph::Setup(
       degenerate[g] = true;
       continue; // a degenerate triangle keeps J = I
     }
-    const Eigen::Matrix3d j = f1 * f0.inverse();
-    Eigen::JacobiSVD<Eigen::Matrix3d> svd(j, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
-    if ((svd.matrixU() * svd.matrixV().transpose()).determinant() < 0.0)
+    gradient[g] = f1 * f0.inverse();
+    area[g] = 0.5 * f0.col(0).cross(f0.col(1)).norm();
+  }
+  Points omega = Points::Zero(3, m);
+  Eigen::VectorXd angle = Eigen::VectorXd::Zero(m);
+  for (int g = 0; g < m; ++g)
+  {
+    if (degenerate[g])
     {
-      d(2, 2) = -1.0;
+      continue;
     }
-    const Eigen::Matrix3d r = svd.matrixU() * d * svd.matrixV().transpose();
-    const Eigen::Matrix3d stretch =
-      svd.matrixV() * d * svd.singularValues().asDiagonal() * svd.matrixV().transpose();
+    const Eigen::Matrix3d& j = gradient[g];
+    Eigen::Matrix3d r, stretch;
+    if (smoothing > 0.0)
+    {
+      Eigen::Matrix3d pooled = area[g] * j;
+      for (int h : neighbours[g])
+      {
+        pooled += smoothing * area[h] * gradient[h];
+      }
+      r = RotationFactor(pooled);
+      stretch = r.transpose() * j;
+    }
+    else
+    {
+      r = RotationFactor(j, &stretch);
+    }
     for (int k = 0; k < 3; ++k)
     {
       this->StretchedEdge0.col(3 * g + k) = stretch * this->Edge0.col(3 * g + k);
@@ -97,12 +137,6 @@ void DeformationGradientMorph::Setup(
   // angle crosses a threshold. (Halfway through the blend, at t = 1/2, the
   // two ways differ by a half turn and the blended triangle is flat: the
   // seam's price, paid in a band of a few triangles instead of a jump.)
-  std::vector<std::vector<int>> neighbours(m);
-  for (const DualArc& arc : topo.Arcs)
-  {
-    neighbours[arc.TriangleA].push_back(arc.TriangleB);
-    neighbours[arc.TriangleB].push_back(arc.TriangleA);
-  }
   std::vector<int> roots;
   std::vector<bool> seen(m, false);
   std::deque<int> queue;

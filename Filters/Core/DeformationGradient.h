@@ -24,9 +24,20 @@ public:
   static constexpr double LongWayFrom = 140.0 * M_PI / 180.0;
   static constexpr double UnwrapAngle = 160.0 * M_PI / 180.0;
 
+  /// Each triangle's rotation R is the polar factor of its deformation
+  /// gradient J plus `smoothing` times each edge neighbour's, all weighted
+  /// by their areas in S0; its stretch is then R^T J, so that R S = J still
+  /// and the endpoints stay exact. A sliver's own J swings with the
+  /// slightest noise across its short altitude, by up to a half turn when
+  /// the noise folds it over; its neighbours hold its rotation, so that the
+  /// frame stays continuous in the poses. 0 is the classical per-triangle
+  /// rotation (with a symmetric stretch). The DeformationGradient method
+  /// uses MorphSmoothing (the benchmark report, "Continuity").
+  static constexpr double MorphSmoothing = 1.0;
+
   /// `unwrap` false keeps every rotation on its shortest arc (for comparison).
   void Setup(const MeshTopology& topo, const Points& x0, const Points& x1, PoissonWeights weights,
-    bool unwrap = true);
+    double smoothing, bool unwrap = true);
 
   /// S(t) into x. On entry x holds the linear blend (1 - t) S0 + t S1 (the
   /// caller has it already; the pinned points start there).

@@ -6,7 +6,8 @@ namespace imorph
 void DeformationGradientMethod::Setup(const PosePair& poses, const ProgressCallback&)
 {
   this->Topology = poses.Topology;
-  this->Gradient.Setup(*poses.Topology, poses.Source, poses.Target, this->Weights);
+  this->Gradient.Setup(
+    *poses.Topology, poses.Source, poses.Target, this->Weights, DeformationGradientMorph::MorphSmoothing);
 }
 
 void DeformationGradientMethod::Evaluate(double t, MorphFrame& frame, const ProgressCallback&)

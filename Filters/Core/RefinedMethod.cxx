@@ -19,7 +19,12 @@ void RefinedMethod::Setup(const PosePair& poses, const ProgressCallback& progres
     this->Placement = TreePlacementPlan(topo, tree);
   }
   ReportProgress(progress, 0.5);
-  this->Gradient.Setup(topo, poses.Source, poses.Target, this->Options.PoissonWeighting);
+  // The refinement starts from the classical frame, each triangle turned by
+  // its own rotation: a smoothed one (0.3) left the default as continuous as
+  // before on the horse and the camel, whose jumps are the refinement's own
+  // (nearly free bendings that its iterations find), and raised the horse's
+  // error by 3% (the benchmark report, "Continuity").
+  this->Gradient.Setup(topo, poses.Source, poses.Target, this->Options.PoissonWeighting, 0.0);
 }
 
 void RefinedMethod::Evaluate(double t, MorphFrame& frame, const ProgressCallback& progress)

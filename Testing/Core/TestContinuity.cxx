@@ -10,14 +10,21 @@
 //    is under noise: the decisions follow the connectivity from a fixed
 //    triangle, never from one that noise picks (such as the least-rotated
 //    triangle, which here is at either end).
-// 2. The default (Refined) on the bundled horse and elephant: a ratio of at
-//    most 0.8 at k = 0.001 and 0.01, and no point moving more than 0.2 mean
-//    edge lengths at k = 0.01.
-// 3. The measure for each method on every bundled pair, printed.
+// 2. A sliver on a bent sheet: noise across its short altitude turns its
+//    own deformation gradient by up to a half turn, and the classical
+//    per-triangle rotation with it; the deformation gradient's rotations,
+//    smoothed over neighbours, keep the morph continuous.
+// 3. The default (Refined) on the bundled horse and elephant, and
+//    DeformationGradient on every bundled pair: a ratio of at most 0.8 at
+//    k = 0.001 and 0.01, and no point moving more than 0.2 mean edge lengths
+//    at k = 0.01.
+// 4. The measure for each method on every bundled pair, printed.
+#include "DeformationGradient.h"
 #include "Continuity.h"
 #include "TestHelpers.h"
 
 #include <cstdio>
+#include <random>
 
 using namespace imorph;
 
@@ -52,6 +59,71 @@ Strip TwistedStrip(int columns, double turns)
     s.Cells.push_back({ 2 * i + 1, 2 * i + 2, 2 * i + 3 });
   }
   return s;
+}
+
+// A flat n x n grid of unit squares, each split along a diagonal, with the
+// middle point moved to within `gap` of the midpoint of an edge of its
+// ring, which makes the triangle on that edge a sliver; the target rolls
+// the sheet onto a cylinder of radius 3 about the y axis.
+Strip BentSheetWithSliver(int n, double gap)
+{
+  Strip s;
+  s.Source.resize(3, n * n);
+  s.Target.resize(3, n * n);
+  const int middle = n / 2;
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      s.Source.col(j * n + i) = Vec3(i, j, 0.0);
+    }
+  }
+  s.Source.col(middle * n + middle) = Vec3(middle + 0.5 - gap, middle - 0.5 + gap, 0.0);
+  const double radius = 3.0;
+  for (int v = 0; v < n * n; ++v)
+  {
+    const double x = s.Source(0, v);
+    s.Target.col(v) = Vec3(radius * std::sin(x / radius), s.Source(1, v), radius * (1.0 - std::cos(x / radius)));
+  }
+  for (int j = 0; j + 1 < n; ++j)
+  {
+    for (int i = 0; i + 1 < n; ++i)
+    {
+      const int a = j * n + i;
+      s.Cells.push_back({ a, a + 1, a + n + 1 });
+      s.Cells.push_back({ a, a + n + 1, a + n });
+    }
+  }
+  return s;
+}
+
+// The ratio of MeasureContinuity for the deformation gradient alone, in the
+// source's frame, with the given rotation smoothing.
+double GradientRatio(const Strip& s, double smoothing, double k)
+{
+  const MeshTopology topo = MeshTopology::Build(static_cast<int>(s.Source.cols()), s.Cells);
+  const auto morph = [&](const Points& target) {
+    DeformationGradientMorph gradient;
+    gradient.Setup(topo, s.Source, target, PoissonWeights::Cotangent, smoothing);
+    Points x = 0.5 * (s.Source + target); // Evaluate starts from the linear blend
+    gradient.Evaluate(topo, 0.5, x);
+    return x;
+  };
+  const Points clean = morph(s.Target);
+  const double edge = MeanEdgeLength(topo, s.Target);
+  double worst = 0.0;
+  for (int seed = 1; seed <= 5; ++seed)
+  {
+    std::mt19937 rng(static_cast<unsigned>(seed));
+    std::normal_distribution<double> normal(0.0, k * edge);
+    Points noise(3, s.Target.cols());
+    for (Eigen::Index i = 0; i < noise.size(); ++i)
+    {
+      noise.data()[i] = normal(rng);
+    }
+    worst = std::max(worst, std::sqrt((morph(s.Target + noise) - clean).squaredNorm() / noise.squaredNorm()));
+  }
+  return worst;
 }
 
 MorphOptions With(Method method)
@@ -92,7 +164,20 @@ int main()
   test::CheckAtMost(twisted.Ratio, 3.0, "twisted strip, DeformationGradient, k = 0.001: output change / noise");
   test::CheckAtMost(twisted.MaxPointChange, 0.05, "twisted strip, DeformationGradient, k = 0.001: largest point move");
 
-  // 2 and 3. The bundled pairs.
+  // 2. The sliver (quality 0.01). Its own rotation under noise of 0.01 edge
+  // lengths moves the classical frame by 1.3 times the noise; smoothed, the
+  // morph moves by 0.52 of it, as on a sheet without the sliver.
+  const Strip sheet = BentSheetWithSliver(9, 0.005);
+  const double classical = GradientRatio(sheet, 0.0, 0.01);
+  const ContinuityMeasure smoothed =
+    MeasureContinuity(sheet.Source, sheet.Target, sheet.Cells, With(Method::DeformationGradient), 0.01, 5);
+  std::printf("bent sheet with a sliver, k = 0.01: per-triangle rotations %.4g, DeformationGradient %.4g\n",
+    classical, smoothed.Ratio);
+  test::Check(classical > 1.0, "the sliver moves the per-triangle rotations' frame by more than the noise (" +
+      test::Num(classical) + "): the case shows the cause");
+  test::CheckAtMost(smoothed.Ratio, 0.6, "bent sheet with a sliver, DeformationGradient, k = 0.01: output change / noise");
+
+  // 3 and 4. The bundled pairs.
   const Pair pairs[] = {
     { "horse", "horse-gallop-0001.ply", "horse-gallop-0020.ply", true },
     { "elephant", "elephant-pose-reference.ply", "elephant-pose-2.ply", true },
@@ -116,8 +201,10 @@ int main()
       {
         const ContinuityMeasure m = MeasureContinuity(a.X, b.X, a.Cells, v.Options, k, 5);
         std::printf(" %.3g (%.3g) |", m.Ratio, m.MaxPointChange);
-        const bool asserted = p.Asserted && v.Options.MorphMethod == Method::Refined && k < 0.05;
-        const std::string what = std::string(p.Name) + ", the default, k = " + test::Num(k);
+        const bool asserted = k < 0.05 &&
+          ((p.Asserted && v.Options.MorphMethod == Method::Refined) ||
+            v.Options.MorphMethod == Method::DeformationGradient);
+        const std::string what = std::string(p.Name) + ", " + v.Name + ", k = " + test::Num(k);
         if (asserted)
         {
           test::CheckAtMost(m.Ratio, 0.8, what + ": output change / noise");

@@ -57,7 +57,8 @@ int main()
   for (bool unwrap : { true, false })
   {
     DeformationGradientMorph morph;
-    morph.Setup(topo, tube200.Source, tube200.Target, PoissonWeights::Cotangent, unwrap);
+    morph.Setup(topo, tube200.Source, tube200.Target, PoissonWeights::Cotangent,
+      DeformationGradientMorph::MorphSmoothing, unwrap);
     Points x = 0.5 * (tube200.Source + tube200.Target); // Evaluate starts from the linear blend
     morph.Evaluate(topo, 0.5, x);
     const double rms = RmsAtHalf(topo, tube200.Source, tube200.Target, x);

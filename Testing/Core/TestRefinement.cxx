@@ -55,7 +55,7 @@ int main()
     pair.Setup(horse.X, test::RigidlyMoved(horse.X), horse.Cells, options);
     const Eigen::VectorXd l0 = EdgeLengths(pair.Topology(), horse.X);
     DeformationGradientMorph start;
-    start.Setup(pair.Topology(), pair.Source(), pair.AlignedTarget(), PoissonWeights::Uniform);
+    start.Setup(pair.Topology(), pair.Source(), pair.AlignedTarget(), PoissonWeights::Uniform, 0.0);
     Points x = pair.Source();
     RefinementOptions refine;
     refine.Iterations = 10;
@@ -108,7 +108,7 @@ int main()
     const Eigen::VectorXd l0 = EdgeLengths(pair.Topology(), pair.Source());
     const Eigen::VectorXd l1 = EdgeLengths(pair.Topology(), pair.AlignedTarget());
     DeformationGradientMorph start;
-    start.Setup(pair.Topology(), pair.Source(), pair.AlignedTarget(), PoissonWeights::Uniform);
+    start.Setup(pair.Topology(), pair.Source(), pair.AlignedTarget(), PoissonWeights::Uniform, 0.0);
     RefinementOptions refine;
     refine.Iterations = 30;
     Points x = 0.5 * (pair.Source() + pair.AlignedTarget());
