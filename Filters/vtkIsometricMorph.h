@@ -30,7 +30,9 @@
  *   candidate averaging (Reconstruction).
  * - DEFORMATION_GRADIENT: Xu et al. 2005, each triangle's rotation
  *   interpolated from the identity and its stretch linearly, the points by
- *   one Poisson solve (StitchingWeights).
+ *   one Poisson solve (StitchingWeights); each rotation is that of the
+ *   triangle's deformation gradient pooled with its neighbours', so that
+ *   slivers do not make the morph jump under noise.
  * - LINEAR: the linear blend of the aligned poses (the Temporal
  *   Interpolator's), for comparison.
  *

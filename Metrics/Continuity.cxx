@@ -32,7 +32,14 @@ double MeanEdgeLength(const MeshTopology& topo, const Points& x)
 ContinuityMeasure MeasureContinuity(const Points& source, const Points& target, const Triangles& cells,
   const MorphOptions& options, double k, int seeds, double t)
 {
-  const Points clean = InPlace(source, target, cells, options, t);
+  return MeasureContinuityOf(
+    [&](const Points& y) { return InPlace(source, y, cells, options, t); }, target, cells, k, seeds);
+}
+
+ContinuityMeasure MeasureContinuityOf(const std::function<Points(const Points& target)>& morph,
+  const Points& target, const Triangles& cells, double k, int seeds)
+{
+  const Points clean = morph(target);
   const double edge = MeanEdgeLength(MeshTopology::Build(static_cast<int>(target.cols()), cells), target);
   ContinuityMeasure measure;
   for (int seed = 1; seed <= seeds; ++seed)
@@ -44,7 +51,7 @@ ContinuityMeasure MeasureContinuity(const Points& source, const Points& target, 
     {
       noise.data()[i] = normal(rng);
     }
-    const Points change = InPlace(source, target + noise, cells, options, t) - clean;
+    const Points change = morph(target + noise) - clean;
     const double ratio = std::sqrt(change.squaredNorm() / noise.squaredNorm());
     if (!std::isfinite(ratio) || !change.allFinite())
     {

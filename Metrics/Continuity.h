@@ -11,6 +11,8 @@
 
 #include "IsometricMorphCore.h"
 
+#include <functional>
+
 namespace imorph
 {
 struct ContinuityMeasure
@@ -22,6 +24,11 @@ struct ContinuityMeasure
 
 /// Mean edge length of x on the cells' edges.
 double MeanEdgeLength(const MeshTopology& topo, const Points& x);
+
+/// The measure over seeds 1..seeds of noise of size k on the target, for
+/// `morph`, which maps a target pose to the points compared.
+ContinuityMeasure MeasureContinuityOf(const std::function<Points(const Points& target)>& morph,
+  const Points& target, const Triangles& cells, double k, int seeds);
 
 /// The measure over seeds 1..seeds of noise of size k on the target, for
 /// the morph at t with `options`.

@@ -23,8 +23,11 @@
           comparison (what the Temporal Interpolator does; it shrinks parts
           that rotate). DeformationGradient: Xu et al. 2005, each triangle's
           rotation interpolated from the identity and its stretch linearly,
-          the points by one least-squares (Poisson) solve; rotations near
-          180 degrees are unwrapped so neighbours turn the same way.
+          the points by one least-squares (Poisson) solve; each rotation is
+          that of the triangle's deformation gradient pooled with its
+          neighbours', so that slivers do not make it jump under noise, and
+          rotations near 180 degrees are unwrapped so neighbours turn the
+          same way.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="RefinementIterations" command="SetRefinementIterations"

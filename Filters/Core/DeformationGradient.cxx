@@ -51,7 +51,7 @@ Eigen::Matrix3d RotationFactor(const Eigen::Matrix3d& a, Eigen::Matrix3d* stretc
 }
 
 void DeformationGradientMorph::Setup(const MeshTopology& topo, const Points& x0, const Points& x1,
-  PoissonWeights weights, double smoothing, bool unwrap)
+  PoissonWeights weights, double pooling, bool unwrap)
 {
   const int m = static_cast<int>(topo.Cells.size());
   const int n = topo.NumberOfPoints;
@@ -97,12 +97,12 @@ void DeformationGradientMorph::Setup(const MeshTopology& topo, const Points& x0,
     }
     const Eigen::Matrix3d& j = gradient[g];
     Eigen::Matrix3d r, stretch;
-    if (smoothing > 0.0)
+    if (pooling > 0.0)
     {
       Eigen::Matrix3d pooled = area[g] * j;
       for (int h : neighbours[g])
       {
-        pooled += smoothing * area[h] * gradient[h];
+        pooled += pooling * area[h] * gradient[h];
       }
       r = RotationFactor(pooled);
       stretch = r.transpose() * j;

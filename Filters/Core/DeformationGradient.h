@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The classical rival (Xu et al. 2005, "Poisson shape interpolation"): per
 // triangle the deformation gradient J = V1 V0^-1 (a virtual fourth vertex
-// along the normal), its polar decomposition J = R S, R(t) by SLERP from the
-// identity (the angle scaled along the axis), S(t) linearly, and the points
-// by one sparse least-squares (Poisson) solve whose matrix depends only on
-// the connectivity and S0: factorised once, one back-substitution per frame.
+// along the normal), split as J = R S with R a rotation (see Setup), R(t) by
+// SLERP from the identity (the angle scaled along the axis), S(t) linearly,
+// and the points by one sparse least-squares (Poisson) solve whose matrix
+// depends only on the connectivity and S0: factorised once, one
+// back-substitution per frame.
 #ifndef imorph_DeformationGradient_h
 #define imorph_DeformationGradient_h
 
@@ -25,19 +26,23 @@ public:
   static constexpr double UnwrapAngle = 160.0 * M_PI / 180.0;
 
   /// Each triangle's rotation R is the polar factor of its deformation
-  /// gradient J plus `smoothing` times each edge neighbour's, all weighted
-  /// by their areas in S0; its stretch is then R^T J, so that R S = J still
-  /// and the endpoints stay exact. A sliver's own J swings with the
-  /// slightest noise across its short altitude, by up to a half turn when
-  /// the noise folds it over; its neighbours hold its rotation, so that the
-  /// frame stays continuous in the poses. 0 is the classical per-triangle
-  /// rotation (with a symmetric stretch). The DeformationGradient method
-  /// uses MorphSmoothing (the benchmark report, "Continuity").
-  static constexpr double MorphSmoothing = 1.0;
+  /// gradient J pooled with `pooling` times each edge neighbour's, all
+  /// weighted by their areas in S0; its stretch is then R^T J, so that
+  /// R S = J still and the endpoints stay exact. A sliver's own J swings with
+  /// the slightest noise across its short altitude, by up to a half turn
+  /// when the noise folds it over; its neighbours hold its rotation, so that
+  /// the frame stays continuous in the poses. The price: where a triangle's
+  /// own rotation differs from the pooled one by an angle phi, S carries
+  /// that rotation, and (1 - t) I + t S shrinks the triangle by cos(phi / 2)
+  /// halfway, flat at phi = pi (slivers, whose frames the solve then
+  /// outweighs). 0 is the classical per-triangle rotation, with a symmetric
+  /// stretch. The DeformationGradient method pools with PoolingWeight (the
+  /// benchmark report, "Continuity").
+  static constexpr double PoolingWeight = 1.0;
 
   /// `unwrap` false keeps every rotation on its shortest arc (for comparison).
   void Setup(const MeshTopology& topo, const Points& x0, const Points& x1, PoissonWeights weights,
-    double smoothing, bool unwrap = true);
+    double pooling, bool unwrap = true);
 
   /// S(t) into x. On entry x holds the linear blend (1 - t) S0 + t S1 (the
   /// caller has it already; the pinned points start there).

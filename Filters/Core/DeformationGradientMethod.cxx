@@ -7,7 +7,7 @@ void DeformationGradientMethod::Setup(const PosePair& poses, const ProgressCallb
 {
   this->Topology = poses.Topology;
   this->Gradient.Setup(
-    *poses.Topology, poses.Source, poses.Target, this->Weights, DeformationGradientMorph::MorphSmoothing);
+    *poses.Topology, poses.Source, poses.Target, this->Weights, DeformationGradientMorph::PoolingWeight);
 }
 
 void DeformationGradientMethod::Evaluate(double t, MorphFrame& frame, const ProgressCallback&)

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Xu et al. 2005 as a method: per triangle R(t) S(t) from the polar
-// decomposition of its deformation gradient, the points by one Poisson
-// (least-squares) solve per frame. No shape space.
+// Xu et al. 2005 as a method: per triangle R(t) S(t) from its deformation
+// gradient, the rotation pooled with its neighbours' (PoolingWeight), the
+// points by one Poisson (least-squares) solve per frame. No shape space.
 #ifndef imorph_DeformationGradientMethod_h
 #define imorph_DeformationGradientMethod_h
 

@@ -19,11 +19,11 @@ void RefinedMethod::Setup(const PosePair& poses, const ProgressCallback& progres
     this->Placement = TreePlacementPlan(topo, tree);
   }
   ReportProgress(progress, 0.5);
-  // The refinement starts from the classical frame, each triangle turned by
-  // its own rotation: a smoothed one (0.3) left the default as continuous as
-  // before on the horse and the camel, whose jumps are the refinement's own
-  // (nearly free bendings that its iterations find), and raised the horse's
-  // error by 3% (the benchmark report, "Continuity").
+  // The classical start, each triangle turned by its own rotation: the
+  // default's jumps are the refinement's own (nearly free bendings that its
+  // iterations find), which a pooled start does not remove, and the frame's
+  // triangles that a pooled rotation flattens cost the iterations accuracy
+  // (the benchmark report, "Continuity").
   this->Gradient.Setup(topo, poses.Source, poses.Target, this->Options.PoissonWeighting, 0.0);
 }
 

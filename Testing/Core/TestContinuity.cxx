@@ -12,19 +12,19 @@
 //    triangle, which here is at either end).
 // 2. A sliver on a bent sheet: noise across its short altitude turns its
 //    own deformation gradient by up to a half turn, and the classical
-//    per-triangle rotation with it; the deformation gradient's rotations,
-//    smoothed over neighbours, keep the morph continuous.
-// 3. The default (Refined) on the bundled horse and elephant, and
-//    DeformationGradient on every bundled pair: a ratio of at most 0.8 at
-//    k = 0.001 and 0.01, and no point moving more than 0.2 mean edge lengths
-//    at k = 0.01.
+//    per-triangle rotation with it; rotations pooled with the neighbours'
+//    keep the morph continuous.
+// 3. At k = 0.001 and 0.01, the default (Refined) on the bundled horse and
+//    elephant: a ratio of at most 0.8; DeformationGradient on every bundled
+//    pair: at most 0.6 (pooled rotations give at most 0.53, per-triangle
+//    ones up to 0.78); and for both no point moving more than 0.2 mean edge
+//    lengths at k = 0.01.
 // 4. The measure for each method on every bundled pair, printed.
-#include "DeformationGradient.h"
 #include "Continuity.h"
+#include "DeformationGradient.h"
 #include "TestHelpers.h"
 
 #include <cstdio>
-#include <random>
 
 using namespace imorph;
 
@@ -97,33 +97,19 @@ Strip BentSheetWithSliver(int n, double gap)
   return s;
 }
 
-// The ratio of MeasureContinuity for the deformation gradient alone, in the
-// source's frame, with the given rotation smoothing.
-double GradientRatio(const Strip& s, double smoothing, double k)
+// The measure for the deformation gradient alone, in the source's frame,
+// with the given pooling of rotations.
+ContinuityMeasure GradientContinuity(const Strip& s, double pooling, double k)
 {
   const MeshTopology topo = MeshTopology::Build(static_cast<int>(s.Source.cols()), s.Cells);
   const auto morph = [&](const Points& target) {
     DeformationGradientMorph gradient;
-    gradient.Setup(topo, s.Source, target, PoissonWeights::Cotangent, smoothing);
+    gradient.Setup(topo, s.Source, target, PoissonWeights::Cotangent, pooling);
     Points x = 0.5 * (s.Source + target); // Evaluate starts from the linear blend
     gradient.Evaluate(topo, 0.5, x);
     return x;
   };
-  const Points clean = morph(s.Target);
-  const double edge = MeanEdgeLength(topo, s.Target);
-  double worst = 0.0;
-  for (int seed = 1; seed <= 5; ++seed)
-  {
-    std::mt19937 rng(static_cast<unsigned>(seed));
-    std::normal_distribution<double> normal(0.0, k * edge);
-    Points noise(3, s.Target.cols());
-    for (Eigen::Index i = 0; i < noise.size(); ++i)
-    {
-      noise.data()[i] = normal(rng);
-    }
-    worst = std::max(worst, std::sqrt((morph(s.Target + noise) - clean).squaredNorm() / noise.squaredNorm()));
-  }
-  return worst;
+  return MeasureContinuityOf(morph, s.Target, s.Cells, k, 5);
 }
 
 MorphOptions With(Method method)
@@ -164,18 +150,16 @@ int main()
   test::CheckAtMost(twisted.Ratio, 3.0, "twisted strip, DeformationGradient, k = 0.001: output change / noise");
   test::CheckAtMost(twisted.MaxPointChange, 0.05, "twisted strip, DeformationGradient, k = 0.001: largest point move");
 
-  // 2. The sliver (quality 0.01). Its own rotation under noise of 0.01 edge
-  // lengths moves the classical frame by 1.3 times the noise; smoothed, the
-  // morph moves by 0.52 of it, as on a sheet without the sliver.
+  // 2. The sliver (quality 0.01), under noise of 0.01 edge lengths: its own
+  // rotation moves the classical frame by 1.3 times the noise; pooled, the
+  // frame moves by 0.52 of it, as a linear blend's would (0.5).
   const Strip sheet = BentSheetWithSliver(9, 0.005);
-  const double classical = GradientRatio(sheet, 0.0, 0.01);
-  const ContinuityMeasure smoothed =
-    MeasureContinuity(sheet.Source, sheet.Target, sheet.Cells, With(Method::DeformationGradient), 0.01, 5);
-  std::printf("bent sheet with a sliver, k = 0.01: per-triangle rotations %.4g, DeformationGradient %.4g\n",
-    classical, smoothed.Ratio);
-  test::Check(classical > 1.0, "the sliver moves the per-triangle rotations' frame by more than the noise (" +
+  const double classical = GradientContinuity(sheet, 0.0, 0.01).Ratio;
+  const double pooled = GradientContinuity(sheet, DeformationGradientMorph::PoolingWeight, 0.01).Ratio;
+  std::printf("bent sheet with a sliver, k = 0.01: per-triangle rotations %.4g, pooled %.4g\n", classical, pooled);
+  test::Check(classical > 1.0, "the sliver moves the classical frame by more than the noise (" +
       test::Num(classical) + "): the case shows the cause");
-  test::CheckAtMost(smoothed.Ratio, 0.6, "bent sheet with a sliver, DeformationGradient, k = 0.01: output change / noise");
+  test::CheckAtMost(pooled, 0.6, "bent sheet with a sliver, pooled rotations, k = 0.01: output change / noise");
 
   // 3 and 4. The bundled pairs.
   const Pair pairs[] = {
@@ -207,7 +191,8 @@ int main()
         const std::string what = std::string(p.Name) + ", " + v.Name + ", k = " + test::Num(k);
         if (asserted)
         {
-          test::CheckAtMost(m.Ratio, 0.8, what + ": output change / noise");
+          const double bound = v.Options.MorphMethod == Method::DeformationGradient ? 0.6 : 0.8;
+          test::CheckAtMost(m.Ratio, bound, what + ": output change / noise");
         }
         if (asserted && k == 0.01)
         {

@@ -58,7 +58,7 @@ int main()
   {
     DeformationGradientMorph morph;
     morph.Setup(topo, tube200.Source, tube200.Target, PoissonWeights::Cotangent,
-      DeformationGradientMorph::MorphSmoothing, unwrap);
+      DeformationGradientMorph::PoolingWeight, unwrap);
     Points x = 0.5 * (tube200.Source + tube200.Target); // Evaluate starts from the linear blend
     morph.Evaluate(topo, 0.5, x);
     const double rms = RmsAtHalf(topo, tube200.Source, tube200.Target, x);
