@@ -8,8 +8,9 @@
 //   MeasureContinuity MESH SOURCE.ply TARGET.ply [METHOD...]
 // METHOD: Linear, LeastSquares, LeastSquaresUniformTree (the tree from the
 // connectivity alone), Paper, DeformationGradient, Refined, RefinedPlain (its
-// iterations without acceleration), RefinedPlain100 (100 of them) (default:
-// Linear, LeastSquares, DeformationGradient, Refined).
+// iterations without acceleration), RefinedPlain30 and RefinedPlain100 (30
+// and 100 of them) (default: Linear, LeastSquares, DeformationGradient,
+// Refined).
 #include "Continuity.h"
 #include "PlyMesh.h"
 
@@ -43,11 +44,14 @@ bool OptionsOf(const std::string& name, MorphOptions& o)
     o.MorphMethod = Method::DeformationGradient;
   else if (name == "Refined")
     o.MorphMethod = Method::Refined;
-  else if (name == "RefinedPlain" || name == "RefinedPlain100")
+  else if (name == "RefinedPlain" || name == "RefinedPlain30" || name == "RefinedPlain100")
   {
     o.MorphMethod = Method::Refined;
     o.Refinement.AccelerationHistory = 0;
-    o.Refinement.Iterations = name == "RefinedPlain" ? o.Refinement.Iterations : 100;
+    if (name != "RefinedPlain")
+    {
+      o.Refinement.Iterations = name == "RefinedPlain30" ? 30 : 100;
+    }
   }
   else
     return false;

@@ -12,6 +12,7 @@ import subprocess
 
 # The methods measured, as MeasureContinuity names them, with their labels.
 METHODS = [("Refined", "Refined (default)"), ("RefinedPlain", "Refined, its iterations not accelerated"),
+           ("RefinedPlain30", "Refined, 30 iterations not accelerated"),
            ("RefinedPlain100", "Refined, 100 iterations not accelerated"),
            ("DeformationGradient", "DeformationGradient"),
            ("LeastSquares", "ShapeSpace, the paper's tree"),
@@ -89,5 +90,8 @@ def section(rows):
               "iterations do to a perturbation: few of them keep it (they start from the continuous deformation",
               "gradient), many of them let it grow, because nearly isometric bendings of the mesh cost that energy",
               "almost nothing, and noise picks among them. The acceleration, which gets further in as many",
-              "iterations, moves toward that sensitivity.", ""]
+              "iterations, moves toward that sensitivity. 30 plain iterations are the accuracy the default must",
+              "reach (the convergence targets); where they already miss a continuity bound (the horse, the",
+              "elephant and the camel at k = 0.05, the camel's largest move at k = 0.01), this energy cannot meet",
+              "both.", ""]
     return lines, targets
