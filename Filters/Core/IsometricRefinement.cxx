@@ -88,36 +88,26 @@ double LocalStepAt(const MeshTopology& topo, const Eigen::VectorXd& lengths, con
 }
 
 // The iterations; `place` puts the pieces where they belong after each
-// solve. A non-empty `soup` is the start's unstitched triangles (the
-// deformation gradient's frame): the first local step reads them in place,
-// in the buffer that then holds every step's edges (each triangle's edges
-// are read before they are overwritten). With acceleration, each step's
-// image is combined with the previous ones, and the next iterate goes past
-// the combination by the relaxation factor (AndersonAcceleration); a
-// combination that raises the energy above the last accepted iterate's is
-// rejected for the plain image it replaced (the safeguard), so the energy
-// never rises. The last step is always plain.
+// solve. With acceleration, each step's image is combined with the previous
+// ones, and the next iterate goes past the combination by the relaxation
+// factor (AndersonAcceleration); a combination that raises the energy above
+// the last accepted iterate's is rejected for the plain image it replaced
+// (the safeguard), so the energy never rises. The last step is always plain.
 template <typename Place>
 RefinementReport Refine(const MeshTopology& topo, const DeformationGradientMorph& start,
-  const Eigen::VectorXd& lengths, const Points& normals, const RefinementOptions& options, Points soup,
-  Points& x, Place&& place)
+  const Eigen::VectorXd& lengths, const Points& normals, const RefinementOptions& options, Points& x,
+  Place&& place)
 {
   const int m = static_cast<int>(topo.Cells.size());
   RefinementReport report;
-  const bool startFromSoup = soup.size() > 0;
-  Points edges = std::move(soup);
-  edges.resize(3, 3 * m);
+  Points edges(3, 3 * m);
   const bool accelerate = options.AccelerationHistory > 0;
   AndersonAcceleration anderson(options.AccelerationHistory);
   bool accelerated = false; // whether x is a combination, not a plain image
   double accepted = std::numeric_limits<double>::infinity();
   for (int iteration = 0; iteration < options.Iterations; ++iteration)
   {
-    const bool fromSoup = iteration == 0 && startFromSoup;
-    double e = fromSoup
-      ? LocalStep(topo, lengths, normals, options, [&edges](int g, int k) { return Vec3(edges.col(3 * g + k)); },
-          edges)
-      : LocalStepAt(topo, lengths, normals, options, x, edges);
+    double e = LocalStepAt(topo, lengths, normals, options, x, edges);
     if (accelerated && e > accepted)
     {
       anderson.LastImage(x); // the plain image the combination replaced
@@ -126,14 +116,11 @@ RefinementReport Refine(const MeshTopology& topo, const DeformationGradientMorph
       ++report.RejectedSteps;
     }
     accepted = e;
-    if (!fromSoup) // the soup's energy is not that of points
-    {
-      report.Energies.push_back(e);
-    }
+    report.Energies.push_back(e);
     Points g = x;
     start.Stitcher().StitchEdges(topo, edges, g);
     place(g);
-    accelerated = accelerate && iteration + 1 < options.Iterations && !fromSoup;
+    accelerated = accelerate && iteration + 1 < options.Iterations;
     if (accelerated)
     {
       anderson.Accelerate(x, g);
@@ -148,29 +135,22 @@ RefinementReport RefineTowardShapeSpace(const MeshTopology& topo, const Deformat
   const Eigen::VectorXd& lengths, const Points& normals, double t, const RefinementOptions& options,
   Points& x)
 {
-  return Refine(topo, start, lengths, normals, options, Points(), x,
-    [&](Points& y) { start.MoveCentroidsOntoLinearPath(t, y); });
+  return Refine(
+    topo, start, lengths, normals, options, x, [&](Points& y) { start.MoveCentroidsOntoLinearPath(t, y); });
 }
 
 RefinementReport RefineFromDeformationGradient(const MeshTopology& topo, const DeformationGradientMorph& start,
   const Eigen::VectorXd& lengths, const Points& normals, double t, const RefinementOptions& options, Points& x)
 {
-  if (options.Iterations <= 0)
-  {
-    start.Evaluate(topo, t, x);
-    return {};
-  }
-  Points soup;
-  start.FrameEdges(topo, t, soup);
-  return Refine(topo, start, lengths, normals, options, std::move(soup), x,
-    [&](Points& y) { start.MoveCentroidsOntoLinearPath(t, y); });
+  start.Evaluate(topo, t, x);
+  return RefineTowardShapeSpace(topo, start, lengths, normals, t, options, x);
 }
 
 RefinementReport RefineKeepingCentroids(const MeshTopology& topo, const DeformationGradientMorph& start,
   const Eigen::VectorXd& lengths, const RefinementOptions& options, Points& x)
 {
   const Points centroids = start.CentroidsOf(x);
-  return Refine(topo, start, lengths, Points(), options, Points(), x,
-    [&](Points& y) { start.MoveCentroidsTo(centroids, y); });
+  return Refine(
+    topo, start, lengths, Points(), options, x, [&](Points& y) { start.MoveCentroidsTo(centroids, y); });
 }
 }

@@ -42,10 +42,8 @@ struct RefinementOptions
 
 /// What the iterations did: the energy (sum over triangles and edges of the
 /// squared distance of each edge to its target turned by the best rotation)
-/// at each step's start from points (not the first step from the
-/// deformation gradient's unstitched triangles), after the safeguard: never
-/// rising; and the accelerated steps the safeguard rejected because they
-/// raised it.
+/// at each step's start, after the safeguard: never rising; and the
+/// accelerated steps the safeguard rejected because they raised it.
 struct RefinementReport
 {
   std::vector<double> Energies;
@@ -61,10 +59,13 @@ RefinementReport RefineTowardShapeSpace(const MeshTopology& topo, const Deformat
   const Eigen::VectorXd& lengths, const Points& normals, double t, const RefinementOptions& options,
   Points& x);
 
-/// The same from the deformation gradient's frame at t: x holds the linear
-/// blend on entry (the anchored points start there), and the first local
-/// step fits the frame's triangles before they are stitched, which saves
-/// the frame's own solve. With no iterations, x is that frame.
+/// The same from the deformation gradient's morph at t (`start` set up with
+/// pooled rotations): x holds the linear blend on entry (the anchored
+/// points start there). The iterations start from the stitched points, not
+/// from the frame's triangles: where a triangle turns unlike its neighbours,
+/// the pooled rotation flattens it halfway, and a local step fitted to a
+/// flat triangle would turn with the slightest noise. With no iterations, x
+/// is the deformation gradient's morph.
 RefinementReport RefineFromDeformationGradient(const MeshTopology& topo, const DeformationGradientMorph& start,
   const Eigen::VectorXd& lengths, const Points& normals, double t, const RefinementOptions& options, Points& x);
 

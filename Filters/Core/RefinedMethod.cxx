@@ -19,12 +19,10 @@ void RefinedMethod::Setup(const PosePair& poses, const ProgressCallback& progres
     this->Placement = TreePlacementPlan(topo, tree);
   }
   ReportProgress(progress, 0.5);
-  // The classical start, each triangle turned by its own rotation: the
-  // default's jumps are the refinement's own (nearly free bendings that its
-  // iterations find), which a pooled start does not remove, and the frame's
-  // triangles that a pooled rotation flattens cost the iterations accuracy
-  // (the benchmark report, "Continuity").
-  this->Gradient.Setup(topo, poses.Source, poses.Target, this->Options.PoissonWeighting, 0.0);
+  // The start pools rotations as the DeformationGradient method does: it is
+  // then continuous in the poses, and more isometric.
+  this->Gradient.Setup(
+    topo, poses.Source, poses.Target, this->Options.PoissonWeighting, DeformationGradientMorph::PoolingWeight);
 }
 
 void RefinedMethod::Evaluate(double t, MorphFrame& frame, const ProgressCallback& progress)

@@ -55,7 +55,8 @@ int main()
     pair.Setup(horse.X, test::RigidlyMoved(horse.X), horse.Cells, options);
     const Eigen::VectorXd l0 = EdgeLengths(pair.Topology(), horse.X);
     DeformationGradientMorph start;
-    start.Setup(pair.Topology(), pair.Source(), pair.AlignedTarget(), PoissonWeights::Uniform, 0.0);
+    start.Setup(pair.Topology(), pair.Source(), pair.AlignedTarget(), PoissonWeights::Uniform,
+      DeformationGradientMorph::PoolingWeight);
     Points x = pair.Source();
     RefinementOptions refine;
     refine.Iterations = 10;
@@ -82,12 +83,13 @@ int main()
 
   // The default (accelerated, over-relaxed) iterations reach the error of 30
   // plain ones: asserted against the plain run and as an absolute bound just
-  // above the error measured when it was set (horse 0.003306, cactus
+  // above the error measured when it was set (horse 0.003226, cactus
+  // 5.134e-5; from the classical start's unstitched triangles, 0.003306 and
   // 5.414e-5; without the relaxation the horse's is 0.003397).
   {
     const RefinementOptions defaults;
     for (const auto& [name, a, b, bound] :
-      { std::make_tuple("horse", &horse, &gallop, 0.00333), std::make_tuple("cactus", &cactus0, &cactus1, 5.45e-5) })
+      { std::make_tuple("horse", &horse, &gallop, 0.00325), std::make_tuple("cactus", &cactus0, &cactus1, 5.2e-5) })
     {
       const double accelerated = RmsAtHalf(*a, *b, Refined(defaults.Iterations));
       const double plain = RmsAtHalf(*a, *b, Refined(30, 0.0, 0));
@@ -108,7 +110,8 @@ int main()
     const Eigen::VectorXd l0 = EdgeLengths(pair.Topology(), pair.Source());
     const Eigen::VectorXd l1 = EdgeLengths(pair.Topology(), pair.AlignedTarget());
     DeformationGradientMorph start;
-    start.Setup(pair.Topology(), pair.Source(), pair.AlignedTarget(), PoissonWeights::Uniform, 0.0);
+    start.Setup(pair.Topology(), pair.Source(), pair.AlignedTarget(), PoissonWeights::Uniform,
+      DeformationGradientMorph::PoolingWeight);
     RefinementOptions refine;
     refine.Iterations = 30;
     Points x = 0.5 * (pair.Source() + pair.AlignedTarget());
@@ -125,7 +128,7 @@ int main()
         falling = false;
       }
     }
-    test::Check(falling && report.Energies.size() == 29, "camel: the energy never rises over the 29 steps from points");
+    test::Check(falling && report.Energies.size() == 30, "camel: the energy never rises over the 30 steps");
   }
 
   // Determinism: t = 0.5 is the same whatever came before, and whatever the
