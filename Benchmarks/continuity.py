@@ -83,15 +83,15 @@ def section(rows):
               "The deformation gradient turns each triangle by the rotation of its own gradient pooled with its",
               "neighbours' (weighted by area, `DeformationGradientMorph::PoolingWeight`): a sliver's own gradient",
               "swings with the slightest noise across its short altitude, by up to a half turn when the noise",
-              "folds it over (`Core.TestContinuity` shows it on a bent sheet). The refinement starts from the",
-              "classical frame: its jumps are its own.",
+              "folds it over (`Core.TestContinuity` shows it on a bent sheet). The refinement starts from this",
+              "morph's points, stitched, not from its triangles: pooling flattens a triangle that turns unlike its",
+              "neighbours, and a local step fitted to a flat triangle would turn with the noise.",
               "",
               "The refined morph minimises an energy of edge lengths alone. Its unaccelerated rows show what the",
               "iterations do to a perturbation: few of them keep it (they start from the continuous deformation",
               "gradient), many of them let it grow, because nearly isometric bendings of the mesh cost that energy",
               "almost nothing, and noise picks among them. The acceleration, which gets further in as many",
               "iterations, moves toward that sensitivity. 30 plain iterations are the accuracy the default must",
-              "reach (the convergence targets); where they already miss a continuity bound (the horse, the",
-              "elephant and the camel at k = 0.05, the camel's largest move at k = 0.01), this energy cannot meet",
-              "both.", ""]
+              "reach (the convergence targets); where they already miss a continuity bound (the elephant and the",
+              "camel at k = 0.05, the camel's largest move at k = 0.01), this energy cannot meet both.", ""]
     return lines, targets
