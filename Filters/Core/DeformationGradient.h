@@ -48,11 +48,6 @@ public:
   /// caller has it already; the pinned points start there).
   void Evaluate(const MeshTopology& topo, double t, Points& x) const;
 
-  /// The frame's triangles before they are stitched, into `edges`: column
-  /// 3g + k is edge k of triangle g, rotated by R(t). The caller owns the
-  /// buffer, so that the refinement can reuse it for its own local steps.
-  void FrameEdges(const MeshTopology& topo, double t, Points& edges) const;
-
   /// The factorised Poisson system, for further solves on the same mesh
   /// (the isometric refinement).
   const LeastSquaresStitching& Stitcher() const { return *this->Stitching; }
@@ -66,6 +61,10 @@ public:
   void MoveCentroidsTo(const Points& centroids, Points& x) const;
 
 private:
+  /// The frame's triangles before they are stitched, into `edges`: column
+  /// 3g + k is edge k of triangle g, rotated by R(t).
+  void FrameEdges(const MeshTopology& topo, double t, Points& edges) const;
+
   Points Axis;                           // unit rotation axis per triangle
   Eigen::VectorXd Angle;                 // rotation angle per triangle, in [0, pi]
   Eigen::VectorXd LongWeight;            // per triangle: 0 the short way round, 1 the long way (theta - 2 pi)
