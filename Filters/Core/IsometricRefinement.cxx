@@ -18,12 +18,10 @@ namespace imorph
 namespace
 {
 // The local step: into `edges` each triangle's target edges turned by its
-// best rotation onto its current edges currentOf(g, k) (edge k of triangle
-// g); returns the energy with those rotations, sum over triangles g and
-// edges k of |current_k - R_g T_k|^2.
-template <typename CurrentOf>
-double LocalStep(const MeshTopology& topo, const Eigen::VectorXd& lengths, const Points& normals,
-  const RefinementOptions& options, const CurrentOf& currentOf, Points& edges)
+// best rotation onto its current edges in x; returns the energy with those
+// rotations, sum over triangles g and edges k of |current_k - R_g T_k|^2.
+double LocalStepAt(const MeshTopology& topo, const Eigen::VectorXd& lengths, const Points& normals,
+  const RefinementOptions& options, const Points& x, Points& edges)
 {
   const int m = static_cast<int>(topo.Cells.size());
   const bool pull = options.NormalWeight > 0.0 && normals.cols() == m;
@@ -38,7 +36,8 @@ double LocalStep(const MeshTopology& topo, const Eigen::VectorXd& lengths, const
       const double px = l0 > 0.0 ? (l0 * l0 + l2 * l2 - l1 * l1) / (2.0 * l0) : 0.0;
       const double py = std::sqrt(std::max(0.0, l2 * l2 - px * px));
       const Eigen::Vector2d target[3] = { { l0, 0.0 }, { px - l0, py }, { -px, -py } };
-      const Vec3 current[3] = { currentOf(g, 0), currentOf(g, 1), currentOf(g, 2) };
+      const Triangle& c = topo.Cells[g];
+      const Vec3 current[3] = { x.col(c[1]) - x.col(c[0]), x.col(c[2]) - x.col(c[1]), x.col(c[0]) - x.col(c[2]) };
       // The plane of the fit: the current triangle's, pulled toward the
       // interpolated normal when asked.
       const Vec3 nc = current[0].cross(-current[2]);
@@ -73,18 +72,6 @@ double LocalStep(const MeshTopology& topo, const Eigen::VectorXd& lengths, const
     }
     return energy;
   });
-}
-
-// The local step on the edges of the points x.
-double LocalStepAt(const MeshTopology& topo, const Eigen::VectorXd& lengths, const Points& normals,
-  const RefinementOptions& options, const Points& x, Points& edges)
-{
-  return LocalStep(topo, lengths, normals, options,
-    [&](int g, int k) {
-      const Triangle& c = topo.Cells[g];
-      return Vec3(x.col(c[(k + 1) % 3]) - x.col(c[k]));
-    },
-    edges);
 }
 
 // The iterations; `place` puts the pieces where they belong after each
