@@ -1,14 +1,32 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "AndersonAcceleration.h"
 
+#include "ParallelBlocks.h"
+
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <vector>
 
 namespace imorph
 {
-AndersonAcceleration::AndersonAcceleration(int history)
+template <typename F>
+void AndersonAcceleration::ForBlocks(int blocks, const F& f) const
+{
+  // A thread costs tens of microseconds to start on a virtual machine, about
+  // what these passes take on 16k entries: only long vectors are split.
+  const int threads = blocks * Block >= ParallelEntries ? detail::ThreadsFor(blocks * Block / 16, this->Threads) : 1;
+  detail::SplitAcross(blocks, std::min(blocks, threads), [&](int begin, int end) {
+    for (int b = begin; b < end; ++b)
+    {
+      f(b);
+    }
+  });
+}
+
+AndersonAcceleration::AndersonAcceleration(int history, int threads)
   : History(std::max(1, history))
+  , Threads(threads)
 {
 }
 
@@ -43,23 +61,62 @@ void AndersonAcceleration::Accelerate(const Points& x, Points& g)
     return;
   }
   // The new differences replace the oldest column: dF = f - f_prev,
-  // dG = g - g_prev; then f and g become the previous ones.
+  // dG = g - g_prev; then f and g become the previous ones. One pass over
+  // fixed blocks of the vectors, which also forms the products of dF with
+  // every stored difference and with f (the Gram column c and the new
+  // right-hand side entry): each block's sums, then the blocks' in order,
+  // so the result never depends on the threads.
   const int c = this->Next;
-  const Eigen::VectorXd df = (image - iterate) - this->PreviousResidual;
-  this->ResidualChanges.col(c) = df.cast<float>();
-  this->ImageChanges.col(c) = (image - this->PreviousImage).cast<float>();
-  this->PreviousResidual += df; // now f
-  this->PreviousImage = image;
   this->Next = (this->Next + 1) % this->History;
   this->Count = std::min(this->Count + 1, this->History);
   const int m = this->Count;
-  // Gram column c against every stored difference; dF_i . f follows from
-  // dF_i . f_prev (kept) plus dF_i . dF_c. Each sum in double, in one order.
-  Eigen::VectorXd column(m);
-  for (int i = 0; i < m; ++i)
+  const int blocks = static_cast<int>((size + Block - 1) / Block);
+  std::vector<double> sums(static_cast<size_t>(blocks) * (m + 1), 0.0);
+  this->ForBlocks(blocks, [&](int b) {
+    const Eigen::Index j0 = static_cast<Eigen::Index>(b) * Block;
+    const Eigen::Index n = std::min<Eigen::Index>(Block, size - j0);
+    double df[Block];
+    double stored[Block];
+    double* residual = this->PreviousResidual.data() + j0;
+    double* previousImage = this->PreviousImage.data() + j0;
+    float* rc = this->ResidualChanges.col(c).data() + j0;
+    float* ic = this->ImageChanges.col(c).data() + j0;
+    const double* gj = image.data() + j0;
+    const double* xj = iterate.data() + j0;
+    for (Eigen::Index j = 0; j < n; ++j)
+    {
+      df[j] = (gj[j] - xj[j]) - residual[j];
+      rc[j] = static_cast<float>(df[j]);
+      ic[j] = static_cast<float>(gj[j] - previousImage[j]);
+      residual[j] += df[j]; // now f
+      previousImage[j] = gj[j];
+    }
+    const Eigen::Map<const Eigen::VectorXd> dfb(df, n);
+    double* out = sums.data() + static_cast<size_t>(b) * (m + 1);
+    for (int i = 0; i < m; ++i)
+    {
+      const float* ri = this->ResidualChanges.col(i).data() + j0;
+      for (Eigen::Index j = 0; j < n; ++j)
+      {
+        stored[j] = ri[j];
+      }
+      out[i] = Eigen::Map<const Eigen::VectorXd>(stored, n).dot(dfb);
+    }
+    out[m] = dfb.dot(Eigen::Map<const Eigen::VectorXd>(residual, n));
+  });
+  Eigen::VectorXd column = Eigen::VectorXd::Zero(m);
+  double withNew = 0.0;
+  for (int b = 0; b < blocks; ++b)
   {
-    column(i) = this->ResidualChanges.col(i).cast<double>().dot(df);
+    const double* in = sums.data() + static_cast<size_t>(b) * (m + 1);
+    for (int i = 0; i < m; ++i)
+    {
+      column(i) += in[i];
+    }
+    withNew += in[m];
   }
+  // Gram column c against every stored difference; dF_i . f follows from
+  // dF_i . f_prev (kept) plus dF_i . dF_c.
   for (int i = 0; i < m; ++i)
   {
     this->Gram(i, c) = this->Gram(c, i) = column(i);
@@ -68,7 +125,7 @@ void AndersonAcceleration::Accelerate(const Points& x, Points& g)
       this->WithResidual(i) += column(i);
     }
   }
-  this->WithResidual(c) = df.dot(this->PreviousResidual);
+  this->WithResidual(c) = withNew;
   // theta = argmin |f - dF theta| by the normal equations (m is small), with
   // a relative Tikhonov term so that nearly dependent differences stay tame.
   Eigen::MatrixXd gram = this->Gram.topLeftCorner(m, m);
@@ -85,12 +142,27 @@ void AndersonAcceleration::Accelerate(const Points& x, Points& g)
     // (dX = dG - dF), then x_ + beta (g_ - x_) = g_ - (1 - beta) f_, where
     // f_ = f - dF theta is the combined residual.
     const double keep = 1.0 - Relaxation;
-    image.noalias() -= keep * this->PreviousResidual;
-    for (int i = 0; i < m; ++i)
-    {
-      image.noalias() -= theta(i) *
-        (this->ImageChanges.col(i).cast<double>() - keep * this->ResidualChanges.col(i).cast<double>());
-    }
+    this->ForBlocks(blocks, [&](int b) {
+      const Eigen::Index j0 = static_cast<Eigen::Index>(b) * Block;
+      const Eigen::Index n = std::min<Eigen::Index>(Block, size - j0);
+      double* gj = image.data() + j0;
+      const double* residual = this->PreviousResidual.data() + j0;
+      for (Eigen::Index j = 0; j < n; ++j)
+      {
+        gj[j] -= keep * residual[j];
+      }
+      for (int i = 0; i < m; ++i)
+      {
+        const float* ii = this->ImageChanges.col(i).data() + j0;
+        const float* ri = this->ResidualChanges.col(i).data() + j0;
+        const double ti = theta(i);
+        for (Eigen::Index j = 0; j < n; ++j)
+        {
+          gj[j] -= ti * (static_cast<double>(ii[j]) - keep * static_cast<double>(ri[j]));
+        }
+      }
+    });
   }
 }
+
 }

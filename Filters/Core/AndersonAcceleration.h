@@ -21,8 +21,9 @@ namespace imorph
 class AndersonAcceleration
 {
 public:
-  /// `history`: how many past residual differences the combination uses.
-  explicit AndersonAcceleration(int history);
+  /// `history`: how many past residual differences the combination uses;
+  /// `threads`: for the passes over the vectors (0: all cores).
+  explicit AndersonAcceleration(int history, int threads = 0);
 
   /// Given an iterate x and its image g = G(x), replaces g by the
   /// accelerated next iterate. The first call (and the first after Restart)
@@ -44,7 +45,17 @@ public:
   static constexpr double Relaxation = 1.5;
 
 private:
+  /// The vectors are walked in blocks of this many entries, a block's sums
+  /// formed apart: their round-off never depends on the thread count.
+  static constexpr int Block = 1024;
+  /// Vectors shorter than this are walked on one thread.
+  static constexpr int ParallelEntries = 65536;
+  /// Calls f(b) for every block b, the blocks split across threads.
+  template <typename F>
+  void ForBlocks(int blocks, const F& f) const;
+
   int History;
+  int Threads;
   int Count = 0; // differences stored
   int Next = 0;  // column of the next one
   bool HavePrevious = false;

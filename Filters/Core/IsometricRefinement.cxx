@@ -17,6 +17,32 @@ namespace imorph
 {
 namespace
 {
+// 2D Procrustes in a plane with orthonormal axes u, v: the angle that
+// maximises sum_k current_k . R target_k; writes target_k turned by it, as
+// 3D vectors, into edges columns first..first + 2, and adds the in-plane
+// squared distances to `energy`.
+inline void FitInPlane(const Eigen::Vector2d (&target)[3], const Eigen::Vector2d (&current)[3], const Vec3& u,
+  const Vec3& v, Points& edges, int first, double& energy)
+{
+  double cosSum = 0.0, sinSum = 0.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    cosSum += target[k].x() * current[k].x() + target[k].y() * current[k].y();
+    sinSum += target[k].x() * current[k].y() - target[k].y() * current[k].x();
+  }
+  // Sums of squared lengths: far from overflow, so no std::hypot (its
+  // care for the extremes costs time in the innermost loop).
+  const double r = std::sqrt(cosSum * cosSum + sinSum * sinSum);
+  const double co = r > 0.0 ? cosSum / r : 1.0, si = r > 0.0 ? sinSum / r : 0.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    const double ex = co * target[k].x() - si * target[k].y();
+    const double ey = si * target[k].x() + co * target[k].y();
+    edges.col(first + k) = ex * u + ey * v;
+    energy += (current[k].x() - ex) * (current[k].x() - ex) + (current[k].y() - ey) * (current[k].y() - ey);
+  }
+}
+
 // The local step: into `edges` each triangle's target edges turned by its
 // best rotation onto its current edges in x; returns the energy with those
 // rotations, sum over triangles g and edges k of |current_k - R_g T_k|^2.
@@ -37,36 +63,46 @@ double LocalStepAt(const MeshTopology& topo, const Eigen::VectorXd& lengths, con
       const double py = std::sqrt(std::max(0.0, l2 * l2 - px * px));
       const Eigen::Vector2d target[3] = { { l0, 0.0 }, { px - l0, py }, { -px, -py } };
       const Triangle& c = topo.Cells[g];
-      const Vec3 current[3] = { x.col(c[1]) - x.col(c[0]), x.col(c[2]) - x.col(c[1]), x.col(c[0]) - x.col(c[2]) };
-      // The plane of the fit: the current triangle's, pulled toward the
-      // interpolated normal when asked.
-      const Vec3 nc = current[0].cross(-current[2]);
-      Vec3 n = pull ? UnitOr(nc, normals.col(g)) : UnitOrPerpendicular(nc, current[0]);
-      if (pull)
-      {
-        n = UnitOr(n + options.NormalWeight * normals.col(g), n);
-      }
-      const Vec3 u = UnitOrPerpendicular(current[0] - current[0].dot(n) * n, n);
-      const Vec3 v = n.cross(u);
-      // 2D Procrustes in that plane: the angle maximising sum c_k . R T_k.
-      double cosSum = 0.0, sinSum = 0.0;
-      for (int k = 0; k < 3; ++k)
-      {
-        const double cx = current[k].dot(u), cy = current[k].dot(v);
-        cosSum += target[k].x() * cx + target[k].y() * cy;
-        sinSum += target[k].x() * cy - target[k].y() * cx;
-      }
-      // Sums of squared lengths: far from overflow, so no std::hypot (its
-      // care for the extremes costs time in the innermost loop).
-      const double r = std::sqrt(cosSum * cosSum + sinSum * sinSum);
-      const double co = r > 0.0 ? cosSum / r : 1.0, si = r > 0.0 ? sinSum / r : 0.0;
+      const Vec3 first = x.col(c[1]) - x.col(c[0]);
+      const Vec3 across = x.col(c[2]) - x.col(c[0]);
+      const Vec3 nc = first.cross(across);
+      const double a = first.norm(), area2 = nc.norm();
       double e = 0.0;
-      for (int k = 0; k < 3; ++k)
+      if (!pull && area2 > 1e-300 && a * area2 > 1e-300)
       {
-        const double ex = co * target[k].x() - si * target[k].y();
-        const double ey = si * target[k].x() + co * target[k].y();
-        edges.col(3 * g + k) = ex * u + ey * v;
-        e += (current[k] - edges.col(3 * g + k)).squaredNorm();
+        // The plane is the current triangle's own: in the frame u along its
+        // first edge, v across it, its edges are (a, 0), (b - a, h),
+        // (-b, -h), so the fit needs no projections.
+        const double inverseA = 1.0 / a;
+        const Vec3 u = inverseA * first;
+        const Vec3 v = (inverseA / area2) * nc.cross(first);
+        const double b = first.dot(across) * inverseA, h = area2 * inverseA;
+        const Eigen::Vector2d current[3] = { { a, 0.0 }, { b - a, h }, { -b, -h } };
+        FitInPlane(target, current, u, v, edges, 3 * g, e);
+      }
+      else
+      {
+        const Vec3 current3[3] = { first, x.col(c[2]) - x.col(c[1]), -across };
+        // The plane of the fit: the current triangle's, pulled toward the
+        // interpolated normal when asked.
+        Vec3 n = pull ? UnitOr(nc, normals.col(g)) : UnitOrPerpendicular(nc, first);
+        if (pull)
+        {
+          n = UnitOr(n + options.NormalWeight * normals.col(g), n);
+        }
+        const Vec3 u = UnitOrPerpendicular(first - first.dot(n) * n, n);
+        const Vec3 v = n.cross(u);
+        Eigen::Vector2d current[3];
+        for (int k = 0; k < 3; ++k)
+        {
+          current[k] = { current3[k].dot(u), current3[k].dot(v) };
+        }
+        FitInPlane(target, current, u, v, edges, 3 * g, e);
+        // The parts of the current edges off the plane (none without a pull).
+        for (int k = 0; k < 3; ++k)
+        {
+          e += (current3[k] - current[k].x() * u - current[k].y() * v).squaredNorm();
+        }
       }
       energy += e;
     }
@@ -89,7 +125,7 @@ RefinementReport Refine(const MeshTopology& topo, const DeformationGradientMorph
   RefinementReport report;
   Points edges(3, 3 * m);
   const bool accelerate = options.AccelerationHistory > 0;
-  AndersonAcceleration anderson(options.AccelerationHistory);
+  AndersonAcceleration anderson(options.AccelerationHistory, options.Threads);
   bool accelerated = false; // whether x is a combination, not a plain image
   double accepted = std::numeric_limits<double>::infinity();
   for (int iteration = 0; iteration < options.Iterations; ++iteration)
