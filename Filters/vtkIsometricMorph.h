@@ -246,7 +246,7 @@ public:
   ///@{
   /**
    * REFINED only: the number of refinement iterations (each one closed-form
-   * rotation fit per triangle and one back-substitution). Default 11, chosen
+   * rotation fit per triangle and one back-substitution). Default 10, chosen
    * from the benchmark's quality/time curve: with the acceleration, as
    * accurate as 30 plain iterations, at about twice the cost of 5.
    */
@@ -352,7 +352,7 @@ protected:
   bool InterpolateRigidMotion = true;
   bool Extrapolate = false;
   int Method = REFINED;
-  int RefinementIterations = 11;
+  int RefinementIterations = 10;
   int AccelerationHistory = 5;
   double NormalWeight = 0.0;
   int Reconstruction = LEAST_SQUARES;

@@ -186,7 +186,7 @@ protected:
   bool Alignment = true;
   bool Extrapolate = false;
   int Method = vtkIsometricMorph::REFINED;
-  int RefinementIterations = 11;
+  int RefinementIterations = 10;
   int AccelerationHistory = 5;
   double NormalWeight = 0.0;
   int Reconstruction = vtkIsometricMorph::LEAST_SQUARES;

@@ -31,7 +31,7 @@
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="RefinementIterations" command="SetRefinementIterations"
-                         number_of_elements="1" default_values="11">
+                         number_of_elements="1" default_values="10">
         <IntRangeDomain name="range" min="0" max="1000"/>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
@@ -39,10 +39,11 @@
         </Hints>
         <Documentation>
           Refined only: iterations of the refinement (each one rotation fit
-          per triangle and one solve). More is more isometric and slower; 11
+          per triangle and one solve). More is more isometric and slower; 10
           balances the two (see the benchmark report's quality/time curve):
-          about as isometric as 30 plain iterations at the cost of 10. Use
-          30 for the most isometric frames at about three times the cost.
+          about as isometric as 30 plain iterations at under twice the cost
+          of 5. Use 30 for the most isometric frames at about three times
+          the cost.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="AccelerationHistory" command="SetAccelerationHistory"

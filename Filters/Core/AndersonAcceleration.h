@@ -42,7 +42,7 @@ public:
   /// error the combination leaves is smooth and shrinks slowly, step after
   /// step, in the same direction; too far, and combinations start to raise
   /// the energy (then the safeguard rejects them).
-  static constexpr double Relaxation = 1.5;
+  static constexpr double Relaxation = 1.8;
 
 private:
   /// The vectors are walked in blocks of this many entries, a block's sums

@@ -115,7 +115,8 @@ double LocalStepAt(const MeshTopology& topo, const Eigen::VectorXd& lengths, con
 // ones, and the next iterate goes past the combination by the relaxation
 // factor (AndersonAcceleration); a combination that raises the energy above
 // the last accepted iterate's is rejected for the plain image it replaced
-// (the safeguard), so the energy never rises. The last step is always plain.
+// (the safeguard), so the energy never rises. The first and the last steps
+// are always plain.
 template <typename Place>
 RefinementReport Refine(const MeshTopology& topo, const DeformationGradientMorph& start,
   const Eigen::VectorXd& lengths, const Points& normals, const RefinementOptions& options, Points& x,
@@ -143,7 +144,11 @@ RefinementReport Refine(const MeshTopology& topo, const DeformationGradientMorph
     Points g = x;
     start.Stitcher().StitchEdges(topo, edges, g);
     place(g);
-    accelerated = accelerate && iteration + 1 < options.Iterations;
+    // The first step's pair stays out of the combinations: the start is
+    // not an iterate of this map (its residual is the stitching's, all over
+    // the mesh, not the slow smooth error), and combinations that include
+    // it converge more slowly (the benchmark report).
+    accelerated = accelerate && iteration >= 1 && iteration + 1 < options.Iterations;
     if (accelerated)
     {
       anderson.Accelerate(x, g);

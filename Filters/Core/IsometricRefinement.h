@@ -23,9 +23,9 @@ namespace imorph
 {
 struct RefinementOptions
 {
-  /// Global solves (each after one local step). 11 accelerated ones reach
+  /// Global solves (each after one local step). 10 accelerated ones reach
   /// the error of 30 plain ones (the benchmark report).
-  int Iterations = 11;
+  int Iterations = 10;
   /// Past steps the Anderson acceleration combines (0: plain local/global
   /// iterations, as in the classic as-rigid-as-possible solver).
   int AccelerationHistory = 5;

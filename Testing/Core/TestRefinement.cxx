@@ -83,13 +83,13 @@ int main()
 
   // The default (accelerated, over-relaxed) iterations reach the error of 30
   // plain ones: asserted against the plain run and as an absolute bound just
-  // above the error measured when it was set (horse 0.003226, cactus
-  // 5.134e-5; from the classical start's unstitched triangles, 0.003306 and
-  // 5.414e-5; without the relaxation the horse's is 0.003397).
+  // above the error measured when it was set (horse 0.003274, cactus
+  // 5.445e-5; with the start's step combined and a relaxation of 1.5, as
+  // before, 0.003345 and 5.526e-5).
   {
     const RefinementOptions defaults;
     for (const auto& [name, a, b, bound] :
-      { std::make_tuple("horse", &horse, &gallop, 0.00325), std::make_tuple("cactus", &cactus0, &cactus1, 5.2e-5) })
+      { std::make_tuple("horse", &horse, &gallop, 0.0033), std::make_tuple("cactus", &cactus0, &cactus1, 5.5e-5) })
     {
       const double accelerated = RmsAtHalf(*a, *b, Refined(defaults.Iterations));
       const double plain = RmsAtHalf(*a, *b, Refined(30, 0.0, 0));
@@ -129,6 +129,12 @@ int main()
       }
     }
     test::Check(falling && report.Energies.size() == 30, "camel: the energy never rises over the 30 steps");
+    // The camel's vectors are long enough for the acceleration's passes to
+    // be split across threads: one thread gives the same bits.
+    refine.Threads = 1;
+    Points single = 0.5 * (pair.Source() + pair.AlignedTarget());
+    RefineFromDeformationGradient(pair.Topology(), start, 0.5 * (l0 + l1), Points(), 0.5, refine, single);
+    test::Check((x.array() == single.array()).all(), "camel, 30 accelerated iterations: one thread or many: bit-identical");
   }
 
   // Determinism: t = 0.5 is the same whatever came before, and whatever the
