@@ -248,10 +248,17 @@ int main(int argc, char* argv[])
   const double frame = Median(times);
   const double setup = std::max(0.0, setupAndFrame - frame);
   const double normalsPass = Median(normalsTimes);
+  const std::string label = method == "Refined"
+    ? method + "-N" + std::to_string(morph->GetRefinementIterations()) +
+      (morph->GetAccelerationHistory() > 0 ? "-AA" + std::to_string(morph->GetAccelerationHistory()) : "") +
+      (normalWeight > 0 ? "-pull" : "")
+    : method;
   if (timingOnly)
   {
+    // Refined rows name their variant (Refined-N10-AA5), so that rounds of
+    // two variants can be told apart.
     std::printf("%-12s %-20s %8lld tris  frame %9.5f s (%5.2f normals)  [timing only]\n",
-      mesh.c_str(), method.c_str(), triangles, frame, frame / normalsPass);
+      mesh.c_str(), label.c_str(), triangles, frame, frame / normalsPass);
     if (!csv.empty())
     {
       const bool fresh = IsEmptyOrMissing(csv);
@@ -260,7 +267,7 @@ int main(int argc, char* argv[])
       {
         out << "mesh,method,triangles,normals_s,setup_s,frame_s\n";
       }
-      out << mesh << "," << method << "," << triangles << "," << normalsPass << "," << setup << ","
+      out << mesh << "," << label << "," << triangles << "," << normalsPass << "," << setup << ","
           << frame << "\n";
     }
     return 0;
@@ -300,11 +307,6 @@ int main(int argc, char* argv[])
     : (std::getenv("ISOMETRICMORPH_SOLVER") ? std::getenv("ISOMETRICMORPH_SOLVER")
                                             : (imorph::HaveCholmod() ? "cholmod" : "ldlt"));
 
-  const std::string label = method == "Refined"
-    ? method + "-N" + std::to_string(morph->GetRefinementIterations()) +
-      (morph->GetAccelerationHistory() > 0 ? "-AA" + std::to_string(morph->GetAccelerationHistory()) : "") +
-      (normalWeight > 0 ? "-pull" : "")
-    : method;
   std::printf("%-12s %-20s %8lld tris  setup %8.4f s (%5.2f normals)  frame %9.5f s (%5.2f normals)"
               "  rms(0.5) %.5f  Q/Q* %.3f  peak %7.0f MB (%.2f KB/tri)  [%s, %s]\n",
     mesh.c_str(), label.c_str(), triangles, setup, setup / normalsPass, frame, frame / normalsPass,

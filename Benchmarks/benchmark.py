@@ -7,10 +7,12 @@ peak memory is its own), collects the CSV rows and writes the report
     benchmark.py --build build --quick --out /tmp/bench   # small meshes, few frames
 
 --report-only CSV regenerates the report from an existing results file (and
-the scaling rounds, frames in parallel and continuity from scaling.csv,
-parallel.csv and continuity.csv beside it, when present). --parallel-frames
-reruns only the frames in parallel (parallel_frames.py), --continuity only
-the continuity measures (continuity.py), and regenerates the report with them.
+the scaling rounds, frames in parallel, continuity and cost rounds from
+scaling.csv, parallel.csv, continuity.csv and cost.csv beside it, when
+present). --parallel-frames reruns only the frames in parallel
+(parallel_frames.py), --continuity only the continuity measures
+(continuity.py), --cost only the adjacent rounds of the default's cost
+against plain N = 5 (cost_rounds.py), and regenerates the report with them.
 --refined-variants N:H:W,... measures only those Refined variants on the real
 pairs and puts their rows in place of the same variants' in results.csv.
 
@@ -27,6 +29,7 @@ import subprocess
 import sys
 
 import continuity
+import cost_rounds
 import parallel_frames
 
 METHODS = ["Linear", "LeastSquares", "DeformationGradient", "Paper", "Refined"]
@@ -36,10 +39,10 @@ METHODS = ["Linear", "LeastSquares", "DeformationGradient", "Paper", "Refined"]
 # methods. Other histories at the default iterations show what they lose.
 PLAIN_SWEEP = [1, 3, 5, 10, 30, 100]
 ACCELERATED_SWEEP = [3, 5, 8, 15, 20, 30]
-DEFAULT_ITERATIONS = 11
+DEFAULT_ITERATIONS = 10
 DEFAULT_ACCELERATION = 5
 SWEEP = ([(n, 0, 0.0) for n in PLAIN_SWEEP] + [(n, 5, 0.0) for n in ACCELERATED_SWEEP] +
-         [(11, 5, 0.1), (11, 2, 0.0), (11, 3, 0.0), (11, 8, 0.0)])
+         [(10, 5, 0.1), (10, 2, 0.0), (10, 3, 0.0), (10, 8, 0.0)])
 # On the real pairs the plain iteration also runs to N = 300: the best
 # setting's error lies beyond plain N = 100's, and its normals are compared
 # with the plain iteration's at the same error, which needs plain points on
@@ -53,7 +56,7 @@ NRIC = {"horse": (0.0036, 12.0), "elephant": (0.0012, 234.0), "hand": (0.0020, 1
 # The best setting must be this many times faster than NRIC (30 on the cactus).
 NRIC_SPEEDUP = {"horse": 100, "elephant": 100, "hand": 100, "cactus": 30}
 BEST_ITERATIONS = 30
-QUICK_SWEEP = [(1, 0, 0.0), (30, 0, 0.0), (5, 5, 0.0), (11, 5, 0.1)]
+QUICK_SWEEP = [(1, 0, 0.0), (30, 0, 0.0), (5, 5, 0.0), (10, 5, 0.1)]
 # Real pairs (source, target) under the shared data folder.
 REAL = [
     ("hand", "hand/hand-0.ply", "hand/hand-20.ply"),
@@ -229,6 +232,19 @@ def machine():
     except OSError:
         pass
     return "%s, %d cores" % (cpu, os.cpu_count() or 1)
+
+
+def blas():
+    """The BLAS that CHOLMOD loads here: the library libblas.so.3 resolves to
+    (Debian's alternatives pick OpenBLAS when it is installed)."""
+    for folder in ("/usr/lib/x86_64-linux-gnu", "/usr/lib64", "/usr/lib"):
+        path = os.path.join(folder, "libblas.so.3")
+        if os.path.exists(path):
+            real = os.path.realpath(path)
+            if "openblas" in real:
+                return "OpenBLAS"
+            return "the reference BLAS" if os.sep + "blas" + os.sep in real else real
+    return "not found"
 
 
 # The two subdivided sizes the speed targets compare (338k and 1.35M triangles).
@@ -423,9 +439,10 @@ def speed_sections(rows, meshes, rounds):
     return lines
 
 
-def target_section(rows, real, rounds, extra=()):
+def target_section(rows, real, rounds, extra=(), cost=None):
     """The targets table, and the targets it marks as missed; `extra`: more
-    (label, value, bound) to check."""
+    (label, value, bound) to check; `cost`: the adjacent rounds of the
+    default against plain N = 5 (cost_rounds), per mesh."""
     lines = []
     big1, big2 = BIG
     ls1 = least_squares_at(rows, big1)
@@ -476,9 +493,13 @@ def target_section(rows, real, rounds, extra=()):
             check("%s Refined (default) RMS / plain N = 30" % m, ref["rms_length@0.5"] / p30["rms_length@0.5"], 1.0)
         if ref:
             check("%s Refined (default) Q/Q*" % m, ref["q_ratio"], 1.015)
+    cost_ratios = cost_rounds.ratios(cost) if cost else {}
     for m in sorted({r["mesh"] for r in rows}):
         ref, p5 = find(rows, m, "Refined"), plain_at(rows, m, 5)
-        if ref and p5:
+        if m in cost_ratios:
+            check("%s Refined (default) frame / plain N = 5 frame (median of %d adjacent rounds)" % (
+                m, len(cost_ratios[m])), median(cost_ratios[m]), 2.0)
+        elif ref and p5:
             check("%s Refined (default) frame / plain N = 5 frame" % m, ref["frame_s"] / p5["frame_s"], 2.0)
     # The best setting against NRIC: its error at most, 100 times faster (30 on the cactus).
     for m, (error, seconds) in NRIC.items():
@@ -615,7 +636,7 @@ def draw_plots(rows, meshes, real, report_dir):
     plt.close(fig)
 
 
-def write_report(rows, report_dir, command, rounds=None, parallel=None, continuity_rows=None):
+def write_report(rows, report_dir, command, rounds=None, parallel=None, continuity_rows=None, cost=None):
     """Writes REPORT.md and its plots from the rows; returns the targets missed."""
     os.makedirs(report_dir, exist_ok=True)
     meshes = []
@@ -626,8 +647,8 @@ def write_report(rows, report_dir, command, rounds=None, parallel=None, continui
     lines = ["# Benchmark: quality and speed of every method", "",
              "Regenerated by `%s`; every figure below is read from `results.csv` beside this file" % command,
              "(the growth rounds from `scaling.csv`).",
-             "Machine: %s. vtkSMPTools backend: %s; CHOLMOD's BLAS (OpenBLAS) with %s threads." % (
-                 machine(), rows[0]["backend"], os.environ.get("OPENBLAS_NUM_THREADS", "its default")),
+             "Machine: %s. vtkSMPTools backend: %s; CHOLMOD's BLAS: %s, with %s threads." % (
+                 machine(), rows[0]["backend"], blas(), os.environ.get("OPENBLAS_NUM_THREADS", "its default")),
              "The vtkPolyDataNormals yardstick runs on that backend, one thread; the morph's per-frame",
              "loops and its back-substitution use every core (plain std::thread, %d here)." % (os.cpu_count() or 1),
              "Times are wall-clock on a shared virtual machine (repeat runs vary by 10 to 50%), Release build;",
@@ -639,7 +660,9 @@ def write_report(rows, report_dir, command, rounds=None, parallel=None, continui
         continuity_lines, continuity_targets = continuity.section(continuity_rows)
         lines += continuity_lines
     lines += speed_sections(rows, meshes, rounds)
-    targets, missed = target_section(rows, real, rounds, continuity_targets)
+    if cost:
+        lines += cost_rounds.section(cost[0], cost[1], median)
+    targets, missed = target_section(rows, real, rounds, continuity_targets, cost[0] if cost else None)
     lines += targets
     lines += solver_section(rows)
     if parallel:
@@ -690,6 +713,13 @@ def merge_rows(results, added):
     os.remove(added)
 
 
+def cost_pairs(shared, out, real_pairs):
+    """The pairs of the cost rounds: the real ones (20 frames) and the
+    subdivided elephants (10: their frames take seconds)."""
+    return ([(m, s, t, 20) for m, s, t in real_pairs] +
+            [(m, *subdivide(shared, out, m, levels), 10) for m, levels in SUBDIVIDED])
+
+
 def rerun_part(out, report, name, measure_into):
     """One part of the benchmark measured again into OUT/name (measure_into
     writes it), then copied beside the report, which is regenerated after."""
@@ -714,13 +744,15 @@ def main():
                    help="only the frames-in-parallel runs; the rest of the report from REPORT's results.csv")
     p.add_argument("--continuity", action="store_true",
                    help="only the continuity measures; the rest of the report from REPORT's results.csv")
+    p.add_argument("--cost", action="store_true",
+                   help="only the adjacent rounds of the default's cost; the rest of the report from REPORT's results.csv")
     p.add_argument("--refined-variants", metavar="N:H:W,...",
                    help="only these Refined variants (iterations, Anderson history, normal pull) on the real pairs; "
                         "their rows replace those of the same variant in REPORT's results.csv")
     a = p.parse_args()
     report = a.report or a.out
     real_pairs = [(m, os.path.join(a.shared, s), os.path.join(a.shared, t)) for m, s, t in REAL]
-    if a.report_only or a.parallel_frames or a.continuity or a.refined_variants:
+    if a.report_only or a.parallel_frames or a.continuity or a.cost or a.refined_variants:
         csv_dir = os.path.dirname(os.path.abspath(a.report_only)) if a.report_only else report
         if a.refined_variants:
             if not os.path.exists(os.path.join(report, "results.csv")):
@@ -738,17 +770,22 @@ def main():
                 a.build, ROOT, csv, parallel_frames.keyframes(a.shared, a.out, subdivide_poses), ENV, run))
         if a.continuity:
             rerun_part(a.out, report, "continuity.csv", lambda csv: continuity.measure(a.build, csv, real_pairs, run))
+        if a.cost:
+            rerun_part(a.out, report, "cost.csv",
+                       lambda csv: cost_rounds.measure(a.build, csv, cost_pairs(a.shared, a.out, real_pairs), run))
         rows = read_rows(a.report_only or os.path.join(csv_dir, "results.csv"))
         return report_targets(write_report(rows, report, "./run.sh bench",
                                            optional(read_scaling, os.path.join(csv_dir, "scaling.csv")),
                                            optional(parallel_frames.read, os.path.join(csv_dir, "parallel.csv")),
-                                           optional(continuity.read, os.path.join(csv_dir, "continuity.csv"))))
+                                           optional(continuity.read, os.path.join(csv_dir, "continuity.csv")),
+                                           optional(cost_rounds.read, os.path.join(csv_dir, "cost.csv"))))
     os.makedirs(a.out, exist_ok=True)
     results = os.path.join(a.out, "results.csv")
     scaling = os.path.join(a.out, "scaling.csv")
     parallel = os.path.join(a.out, "parallel.csv")
     smooth = os.path.join(a.out, "continuity.csv")
-    for stale in (results, scaling, parallel, smooth):
+    cost = os.path.join(a.out, "cost.csv")
+    for stale in (results, scaling, parallel, smooth, cost):
         if os.path.exists(stale):
             os.remove(stale)
     if a.quick:
@@ -764,6 +801,8 @@ def main():
                                            for m, s, t in QUICK], 2, 3)
         continuity.measure(a.build, smooth, [(m, os.path.join(a.data, s), os.path.join(a.data, t))
                                              for m, s, t in QUICK[:1]], run)
+        cost_rounds.measure(a.build, cost, [(m, os.path.join(a.data, s), os.path.join(a.data, t), 3)
+                                            for m, s, t in QUICK[:1]], run, rounds=2)
     else:
         for mesh, source, target in real_pairs:
             for meth in METHODS:
@@ -785,6 +824,7 @@ def main():
         parallel_frames.measure(a.build, ROOT, parallel, parallel_frames.keyframes(a.shared, a.out, subdivide_poses),
                                 ENV, run)
         continuity.measure(a.build, smooth, real_pairs, run)
+        cost_rounds.measure(a.build, cost, cost_pairs(a.shared, a.out, real_pairs), run)
     rows = read_rows(results)
     expected = {(m, meth) for m, _, _ in (QUICK if a.quick else REAL) for meth in METHODS}
     missing = expected - {(r["mesh"], r["method"]) for r in rows}
@@ -793,12 +833,14 @@ def main():
         return 1
     rounds = read_scaling(scaling)
     smooth_rows = optional(continuity.read, smooth) or []
-    missed = write_report(rows, report, "./run.sh bench", rounds, optional(parallel_frames.read, parallel), smooth_rows)
+    cost_read = cost_rounds.read(cost)
+    missed = write_report(rows, report, "./run.sh bench", rounds, optional(parallel_frames.read, parallel), smooth_rows,
+                          cost_read)
     if not a.quick:
-        for done in (results, scaling, parallel, smooth):
+        for done in (results, scaling, parallel, smooth, cost):
             shutil.copy(done, os.path.join(report, os.path.basename(done)))
-    print("benchmark: %d results parsed, %d scaling rounds, %d continuity rows, %d targets missed" % (
-        len(rows), len(rounds), len(smooth_rows), len(missed)))
+    print("benchmark: %d results parsed, %d scaling rounds, %d continuity rows, %d cost rounds, %d targets missed" % (
+        len(rows), len(rounds), len(smooth_rows), sum(len(v) for v in cost_read[0].values()), len(missed)))
     if a.quick:
         # Three frames of small meshes on a loaded machine: the targets are
         # printed, but only the full run is held to them.
