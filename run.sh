@@ -22,7 +22,9 @@ JOBS=$(nproc)
 # the MPI tests' work-around of its reparse deferral (Testing/MPI/ExpatNoDeferral.c),
 # dpkg-dev and file for the Debian package (cpack's dpkg-shlibdeps finds the
 # package's library dependencies; file tells it which files are binaries),
-# and git, for the revision the build records (vtkIsometricMorphVersion).
+# git, for the revision the build records (vtkIsometricMorphVersion), and
+# OpenBLAS for CHOLMOD's factorisation: without it Debian falls back on the
+# reference BLAS, which makes the set-up 1.7 times slower at 338k triangles.
 PACKAGES=(
   cmake ninja-build g++ pkg-config
   paraview paraview-dev python3-paraview
@@ -32,7 +34,7 @@ PACKAGES=(
   libfreetype-dev libgl2ps-dev libnetcdf-dev
   libgdal-dev libopenmpi-dev openmpi-bin libglew-dev libdouble-conversion-dev
   xvfb xauth python3-matplotlib libexpat1-dev
-  dpkg-dev file git
+  dpkg-dev file git libopenblas0-pthread
 )
 
 setup() {

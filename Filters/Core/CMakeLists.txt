@@ -44,7 +44,7 @@ if (ISOMETRICMORPH_USE_CHOLMOD)
     message(STATUS "IsometricMorph: using CHOLMOD (${CHOLMOD_LIBRARY})")
     target_compile_definitions(IsometricMorphCore PUBLIC ISOMETRICMORPH_HAVE_CHOLMOD)
     target_include_directories(IsometricMorphCore PUBLIC "${CHOLMOD_INCLUDE_DIR}")
-    target_link_libraries(IsometricMorphCore PUBLIC "${CHOLMOD_LIBRARY}")
+    target_link_libraries(IsometricMorphCore PUBLIC "${CHOLMOD_LIBRARY}" ${CMAKE_DL_LIBS}) # dlsym: OpenBLAS's threads
     target_sources(IsometricMorphCore PRIVATE SupernodalSolve.cxx)
     set(ISOMETRICMORPH_HAVE_CHOLMOD_BUILD ON CACHE INTERNAL "")
   else ()

@@ -3,6 +3,8 @@
 
 #include "ParallelBlocks.h"
 
+#include <dlfcn.h>
+
 #include <algorithm>
 #include <numeric>
 #include <stdexcept>
@@ -14,6 +16,48 @@ namespace
 {
 // Below this many columns a second thread costs more than it saves.
 constexpr int ParallelColumns = 20000;
+
+// OpenBLAS, the fast BLAS that CHOLMOD's supernodal factorisation calls on
+// Debian, splits its products differently with each thread count: the
+// factor's last bits, and with them every frame, would depend on the cores
+// and on how MPI binds its ranks. While one of these lives, OpenBLAS (when
+// it is the BLAS loaded) runs on one thread. It is looked up at run time,
+// as CHOLMOD runs on any BLAS, and by its own name, since a plugin's
+// libraries are not in the global scope.
+class OneBlasThread
+{
+public:
+  OneBlasThread()
+  {
+    void* openblas = dlopen("libopenblas.so.0", RTLD_LAZY | RTLD_NOLOAD);
+    void* from = openblas ? openblas : RTLD_DEFAULT;
+    this->Get = reinterpret_cast<int (*)()>(dlsym(from, "openblas_get_num_threads"));
+    this->Set = reinterpret_cast<void (*)(int)>(dlsym(from, "openblas_set_num_threads"));
+    if (this->Get && this->Set)
+    {
+      this->Saved = this->Get();
+      this->Set(1);
+    }
+    if (openblas)
+    {
+      dlclose(openblas); // drops the reference taken above; the library stays
+    }
+  }
+  ~OneBlasThread()
+  {
+    if (this->Get && this->Set)
+    {
+      this->Set(this->Saved);
+    }
+  }
+  OneBlasThread(const OneBlasThread&) = delete;
+  OneBlasThread& operator=(const OneBlasThread&) = delete;
+
+private:
+  int (*Get)() = nullptr;
+  void (*Set)(int) = nullptr;
+  int Saved = 1;
+};
 }
 
 SupernodalCholesky::SupernodalCholesky(const Eigen::SparseMatrix<double>& a)
@@ -40,6 +84,7 @@ SupernodalCholesky::SupernodalCholesky(const Eigen::SparseMatrix<double>& a)
   {
     throw std::runtime_error("SupernodalCholesky: the matrix must be compressed");
   }
+  const OneBlasThread deterministic;
   this->Factor = cholmod_analyze(&view, &this->Common);
   if (!this->Factor || !cholmod_factorize(&view, this->Factor, &this->Common) ||
     this->Common.status != CHOLMOD_OK || !this->Factor->is_super ||

@@ -69,6 +69,8 @@ for package in ["paraview", "python3-paraview"]:
         expect("%s %s" % (package, bound) in entries, "Depends has %s %s" % (package, bound))
 expect("python3-numpy" in entries, "Depends has python3-numpy")
 expect(any(d.startswith("libcholmod") for d in entries), "Depends has CHOLMOD's library (dpkg-shlibdeps)")
+# CHOLMOD's factorisation is 1.7 times slower on Debian's fallback BLAS.
+expect(field("Recommends") == "libopenblas0", "Recommends is libopenblas0, got %r" % field("Recommends"))
 expect(field("Package") == "isometricmorph" and field("Version") == version,
        "Package %s, Version %s" % (field("Package"), field("Version")))
 
