@@ -260,7 +260,7 @@ public:
    * refinement combines. Default 5; 0 runs the plain local/global
    * iterations, which need several times more iterations for the same
    * accuracy (see the benchmark report). Each accelerated step is
-   * over-relaxed: it goes 1.5 times as far as the combination's own step.
+   * over-relaxed: it goes 1.8 times as far as the combination's own step.
    * An accelerated step that raises the energy is replaced by the plain
    * one, so the energy never rises.
    */

@@ -57,7 +57,7 @@
           Refined only: how many past iterations the Anderson acceleration
           combines (default 5). 0 runs the plain local/global iterations,
           which need several times more iterations for the same accuracy.
-          Each accelerated step is over-relaxed: it goes 1.5 times as far
+          Each accelerated step is over-relaxed: it goes 1.8 times as far
           as the combination's own step.
           An accelerated step that raises the energy is replaced by the
           plain one, so the energy never rises.
