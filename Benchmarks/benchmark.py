@@ -285,10 +285,10 @@ def quality_sections(rows, meshes, real):
 
     # The refined method: every metric per pair, the sweeps over iterations.
     lines += ["", "## The refined morph (the default): iterations, acceleration, normal pull", "",
-              "From the deformation-gradient frame's triangles (N = 0 is DeformationGradient with the",
-              "refinement's uniform weights), N as-rigid-as-possible local/global iterations toward the",
-              "triangles with the interpolated lengths. \"AA5\" combines each step with the last 5 by Anderson",
-              "acceleration, over-relaxed by 1.5 (with the safeguard that rejects a combination raising the",
+              "From the deformation gradient's morph, its rotations pooled (N = 0 is DeformationGradient with",
+              "the refinement's uniform weights), N as-rigid-as-possible local/global iterations toward the",
+              "triangles with the interpolated lengths. \"AA5\" combines each step after the first with the last",
+              "5 by Anderson acceleration, over-relaxed by 1.8 (with the safeguard that rejects a combination raising the",
               "energy); \"plain\" is the classic iteration; \"pull 0.1\" adds the soft pull of each normal toward",
               "its SLERP. The default is N = %d, AA%d." % (DEFAULT_ITERATIONS, DEFAULT_ACCELERATION), "",
               "| mesh | variant | RMS | 99th pct | max | Q/Q* | mean normal (deg) | area drift | volume drift | frame (ms) | frame / normals |",

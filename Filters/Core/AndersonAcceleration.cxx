@@ -42,7 +42,7 @@ void AndersonAcceleration::LastImage(Points& into) const
   into = Eigen::Map<const Points>(this->PreviousImage.data(), 3, this->PreviousImage.size() / 3);
 }
 
-void AndersonAcceleration::Accelerate(const Points& x, Points& g)
+bool AndersonAcceleration::Accelerate(const Points& x, Points& g)
 {
   const Eigen::Index size = g.size();
   Eigen::Map<Eigen::VectorXd> image(g.data(), size);
@@ -58,7 +58,7 @@ void AndersonAcceleration::Accelerate(const Points& x, Points& g)
     this->PreviousResidual = image - iterate;
     this->PreviousImage = image;
     this->HavePrevious = true;
-    return;
+    return false;
   }
   // The new differences replace the oldest column: dF = f - f_prev,
   // dG = g - g_prev; then f and g become the previous ones. One pass over
@@ -132,37 +132,38 @@ void AndersonAcceleration::Accelerate(const Points& x, Points& g)
   const double scale = gram.trace() / m;
   if (!(scale > 0.0))
   {
-    return; // the residual did not change: nothing to combine
+    return false; // the residual did not change: nothing to combine
   }
   gram.diagonal().array() += 1e-10 * scale;
   const Eigen::VectorXd theta = gram.ldlt().solve(this->WithResidual.head(m));
-  if (theta.allFinite())
+  if (!theta.allFinite())
   {
-    // The combined iterate x_ = x - dX theta and image g_ = g - dG theta
-    // (dX = dG - dF), then x_ + beta (g_ - x_) = g_ - (1 - beta) f_, where
-    // f_ = f - dF theta is the combined residual.
-    const double keep = 1.0 - Relaxation;
-    this->ForBlocks(blocks, [&](int b) {
-      const Eigen::Index j0 = static_cast<Eigen::Index>(b) * Block;
-      const Eigen::Index n = std::min<Eigen::Index>(Block, size - j0);
-      double* gj = image.data() + j0;
-      const double* residual = this->PreviousResidual.data() + j0;
+    return false;
+  }
+  // The combined iterate x_ = x - dX theta and image g_ = g - dG theta
+  // (dX = dG - dF), then x_ + beta (g_ - x_) = g_ - (1 - beta) f_, where
+  // f_ = f - dF theta is the combined residual.
+  const double keep = 1.0 - Relaxation;
+  this->ForBlocks(blocks, [&](int b) {
+    const Eigen::Index j0 = static_cast<Eigen::Index>(b) * Block;
+    const Eigen::Index n = std::min<Eigen::Index>(Block, size - j0);
+    double* gj = image.data() + j0;
+    const double* residual = this->PreviousResidual.data() + j0;
+    for (Eigen::Index j = 0; j < n; ++j)
+    {
+      gj[j] -= keep * residual[j];
+    }
+    for (int i = 0; i < m; ++i)
+    {
+      const float* ii = this->ImageChanges.col(i).data() + j0;
+      const float* ri = this->ResidualChanges.col(i).data() + j0;
+      const double ti = theta(i);
       for (Eigen::Index j = 0; j < n; ++j)
       {
-        gj[j] -= keep * residual[j];
+        gj[j] -= ti * (static_cast<double>(ii[j]) - keep * static_cast<double>(ri[j]));
       }
-      for (int i = 0; i < m; ++i)
-      {
-        const float* ii = this->ImageChanges.col(i).data() + j0;
-        const float* ri = this->ResidualChanges.col(i).data() + j0;
-        const double ti = theta(i);
-        for (Eigen::Index j = 0; j < n; ++j)
-        {
-          gj[j] -= ti * (static_cast<double>(ii[j]) - keep * static_cast<double>(ri[j]));
-        }
-      }
-    });
-  }
+    }
+  });
+  return true;
 }
-
 }

@@ -26,9 +26,9 @@ public:
   explicit AndersonAcceleration(int history, int threads = 0);
 
   /// Given an iterate x and its image g = G(x), replaces g by the
-  /// accelerated next iterate. The first call (and the first after Restart)
-  /// leaves g as it is.
-  void Accelerate(const Points& x, Points& g);
+  /// accelerated next iterate; returns whether it did. The first call (and
+  /// the first after Restart) leaves g as it is.
+  bool Accelerate(const Points& x, Points& g);
 
   /// The image g given to the last Accelerate, as it was before the
   /// combination replaced it (the plain step to fall back on).

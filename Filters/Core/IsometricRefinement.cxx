@@ -68,7 +68,10 @@ double LocalStepAt(const MeshTopology& topo, const Eigen::VectorXd& lengths, con
       const Vec3 nc = first.cross(across);
       const double a = first.norm(), area2 = nc.norm();
       double e = 0.0;
-      if (!pull && area2 > 1e-300 && a * area2 > 1e-300)
+      // The frame below takes nc as perpendicular to the first edge, true to
+      // round-off only while the triangle is not flat: below a sine of 1e-6
+      // between its edges the general fit re-orthogonalises instead.
+      if (!pull && area2 * area2 > 1e-12 * first.squaredNorm() * across.squaredNorm() && a * area2 > 1e-300)
       {
         // The plane is the current triangle's own: in the frame u along its
         // first edge, v across it, its edges are (a, 0), (b - a, h),
@@ -147,12 +150,9 @@ RefinementReport Refine(const MeshTopology& topo, const DeformationGradientMorph
     // The first step's pair stays out of the combinations: the start is
     // not an iterate of this map (its residual is the stitching's, all over
     // the mesh, not the slow smooth error), and combinations that include
-    // it converge more slowly (the benchmark report).
-    accelerated = accelerate && iteration >= 1 && iteration + 1 < options.Iterations;
-    if (accelerated)
-    {
-      anderson.Accelerate(x, g);
-    }
+    // it converge more slowly (on the horse, at 10 iterations, a 1% larger
+    // error).
+    accelerated = accelerate && iteration >= 1 && iteration + 1 < options.Iterations && anderson.Accelerate(x, g);
     x = std::move(g);
   }
   return report;
