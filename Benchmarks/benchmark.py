@@ -31,6 +31,7 @@ import sys
 import continuity
 import cost_rounds
 import parallel_frames
+import timing_rows
 
 METHODS = ["Linear", "LeastSquares", "DeformationGradient", "Paper", "Refined"]
 # The refined method's quality/time curves: (iterations, Anderson history,
@@ -71,7 +72,6 @@ SUBDIVIDED = [("elephant-x1", 1), ("elephant-x2", 2)]
 # minutes apart, the ratio mostly measured this VM's drift, so the two sizes
 # are also timed in adjacent pairs, round after round (scaling.csv).
 SCALING_ROUNDS = 5
-SCALING_FIELDS = ["mesh", "method", "triangles", "normals_s", "setup_s", "frame_s"]
 FIELDS_REQUIRED = ["mesh", "method", "triangles", "backend", "solver", "normals_s", "setup_s",
                    "frame_s", "peak_MB", "q_ratio", "endpoint_error", "rms_length@0.5"]
 
@@ -115,19 +115,7 @@ def scaling_rounds(build, out_csv, small, large, rounds, frames):
 def read_scaling(path):
     """The rounds of scaling.csv as (small row, large row) pairs, in order;
     raises ValueError on anything malformed."""
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
-    for i, row in enumerate(rows):
-        for key in SCALING_FIELDS:
-            if row.get(key, "") == "":
-                raise ValueError("%s row %d: missing %s" % (path, i + 1, key))
-        for key in ("triangles", "normals_s", "setup_s", "frame_s"):
-            row[key] = float(row[key])
-            if not math.isfinite(row[key]) or row[key] <= 0:
-                raise ValueError("%s row %d: %s is not a positive number" % (path, i + 1, key))
-    if not rows or len(rows) % 2:
-        raise ValueError("%s: %d rows, expected pairs of rounds" % (path, len(rows)))
-    pairs = list(zip(rows[0::2], rows[1::2]))
+    pairs = timing_rows.read_pairs(path)
     for small, large in pairs:
         if small["mesh"] != pairs[0][0]["mesh"] or large["mesh"] != pairs[0][1]["mesh"]:
             raise ValueError("%s: rounds do not alternate the same two meshes" % path)

@@ -8,12 +8,11 @@ minutes) as much as the code. Here each round times the default and then
 plain N = 5 on the same pair, one process each, and the target is checked on
 the median of the rounds' ratios.
 """
-import csv
-import math
 import os
 
+import timing_rows
+
 ROUNDS = 3
-FIELDS = ["mesh", "method", "triangles", "normals_s", "setup_s", "frame_s"]
 # MorphBenchmark's label of the plain iteration at N = 5 (the yardstick).
 PLAIN = "Refined-N5"
 
@@ -31,21 +30,10 @@ def measure(build, out_csv, pairs, run, rounds=ROUNDS):
 def read(path):
     """{mesh: [(default row, plain row), ...]} in the order measured, and the
     default's label; raises ValueError on anything malformed."""
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
-    for i, row in enumerate(rows):
-        for key in FIELDS:
-            if row.get(key, "") == "":
-                raise ValueError("%s row %d: missing %s" % (path, i + 1, key))
-        for key in ("triangles", "normals_s", "setup_s", "frame_s"):
-            row[key] = float(row[key])
-            if not math.isfinite(row[key]) or row[key] < 0 or (key == "frame_s" and row[key] == 0):
-                raise ValueError("%s row %d: %s is not a positive number" % (path, i + 1, key))
-    if not rows or len(rows) % 2:
-        raise ValueError("%s: %d rows, expected pairs of rounds" % (path, len(rows)))
+    pairs = timing_rows.read_pairs(path, may_be_zero=("triangles", "normals_s", "setup_s"))
     rounds = {}
-    default = rows[0]["method"]
-    for d, p in zip(rows[0::2], rows[1::2]):
+    default = pairs[0][0]["method"]
+    for d, p in pairs:
         if d["mesh"] != p["mesh"] or d["method"] != default or p["method"] != PLAIN:
             raise ValueError("%s: a round is not the default (%s) then %s on one mesh: %s %s, %s %s" % (
                 path, default, PLAIN, d["mesh"], d["method"], p["mesh"], p["method"]))

@@ -15,7 +15,7 @@ void AndersonAcceleration::ForBlocks(int blocks, const F& f) const
 {
   // A thread costs tens of microseconds to start on a virtual machine, about
   // what these passes take on 16k entries: only long vectors are split.
-  const int threads = blocks * Block >= ParallelEntries ? detail::ThreadsFor(blocks * Block / 16, this->Threads) : 1;
+  const int threads = detail::ThreadsFor(blocks * Block, this->Threads, ParallelEntries);
   detail::SplitAcross(blocks, std::min(blocks, threads), [&](int begin, int end) {
     for (int b = begin; b < end; ++b)
     {

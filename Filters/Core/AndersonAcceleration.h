@@ -48,7 +48,7 @@ private:
   /// The vectors are walked in blocks of this many entries, a block's sums
   /// formed apart: their round-off never depends on the thread count.
   static constexpr int Block = 1024;
-  /// Vectors shorter than this are walked on one thread.
+  /// Entries per thread: vectors shorter than this are walked on one thread.
   static constexpr int ParallelEntries = 65536;
   /// Calls f(b) for every block b, the blocks split across threads.
   template <typename F>

@@ -71,7 +71,7 @@ double LocalStepAt(const MeshTopology& topo, const Eigen::VectorXd& lengths, con
       // The frame below takes nc as perpendicular to the first edge, true to
       // round-off only while the triangle is not flat: below a sine of 1e-6
       // between its edges the general fit re-orthogonalises instead.
-      if (!pull && area2 * area2 > 1e-12 * first.squaredNorm() * across.squaredNorm() && a * area2 > 1e-300)
+      if (!pull && area2 * area2 > 1e-12 * (a * a) * across.squaredNorm() && a * area2 > 1e-300)
       {
         // The plane is the current triangle's own: in the frame u along its
         // first edge, v across it, its edges are (a, 0), (b - a, h),

@@ -57,10 +57,11 @@ void SplitAcross(int count, int n, const F& f)
 }
 
 /// How many threads a loop over `count` items uses: blocks of fewer than
-/// 4096 items are not worth a thread.
-inline int ThreadsFor(int count, int threads)
+/// `grain` items are not worth a thread (4096 triangles or points; lighter
+/// items need more).
+inline int ThreadsFor(int count, int threads, int grain = 4096)
 {
-  return std::max(1, std::min(threads > 0 ? threads : DefaultThreads(), count / 4096 + 1));
+  return std::max(1, std::min(threads > 0 ? threads : DefaultThreads(), count / grain + 1));
 }
 }
 
