@@ -9,8 +9,10 @@
 // METHOD: Linear, LeastSquares, LeastSquaresUniformTree (the tree from the
 // connectivity alone), Paper, DeformationGradient, Refined, RefinedPlain (its
 // iterations without acceleration), RefinedPlain30 and RefinedPlain100 (30
-// and 100 of them) (default: Linear, LeastSquares, DeformationGradient,
-// Refined).
+// and 100 of them), Refined:N:H:M (N iterations a frame, Anderson history H,
+// M iterations of the middle frame) or Refined:N:H:M:W (with normal weight W)
+// (default: Linear, LeastSquares,
+// DeformationGradient, Refined).
 #include "Continuity.h"
 #include "PlyMesh.h"
 
@@ -52,6 +54,14 @@ bool OptionsOf(const std::string& name, MorphOptions& o)
     {
       o.Refinement.Iterations = name == "RefinedPlain30" ? 30 : 100;
     }
+  }
+  else if (name.rfind("Refined:", 0) == 0)
+  {
+    o.MorphMethod = Method::Refined;
+    RefinementOptions& r = o.Refinement;
+    if (std::sscanf(name.c_str(), "Refined:%d:%d:%d:%lf", &r.Iterations, &r.AccelerationHistory,
+          &r.MiddleIterations, &r.NormalWeight) < 3)
+      return false;
   }
   else
     return false;

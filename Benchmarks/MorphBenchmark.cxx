@@ -10,7 +10,8 @@
 //
 //   MorphBenchmark --mesh NAME SOURCE.ply TARGET.ply --method METHOD
 //                  [--frames 20] [--solver cholmod|ldlt] [--csv FILE]
-//                  [--iterations N] [--acceleration H] [--normal-weight W] [--timing-only]
+//                  [--iterations N] [--acceleration H] [--normal-weight W]
+//                  [--middle-iterations M] [--timing-only]
 // METHOD: Linear, LeastSquares, Paper (ShapeSpace reconstructions),
 // DeformationGradient, Refined (the default morph; N and W its settings).
 #include "IsometricMorphCore.h"
@@ -114,6 +115,7 @@ int main(int argc, char* argv[])
   int iterations = -1;       // Refined: -1 keeps the filter's default
   int acceleration = -1;     // Refined: Anderson history, -1 keeps the filter's default
   double normalWeight = 0.0; // Refined: pull toward the SLERP normals
+  int middle = 0;            // Refined: iterations of the middle frame every frame starts from
   bool timingOnly = false;
   for (int i = 1; i < argc; ++i)
   {
@@ -148,6 +150,10 @@ int main(int argc, char* argv[])
     {
       normalWeight = std::atof(argv[++i]);
     }
+    else if (a == "--middle-iterations" && i + 1 < argc)
+    {
+      middle = std::atoi(argv[++i]);
+    }
     else if (a == "--solver" && i + 1 < argc)
     {
       solver = argv[++i];
@@ -161,7 +167,8 @@ int main(int argc, char* argv[])
   {
     std::cerr << "usage: " << argv[0]
               << " --mesh NAME SOURCE.ply TARGET.ply --method METHOD [--frames N]"
-                 " [--solver cholmod|ldlt] [--csv FILE] [--timing-only]\n";
+                 " [--solver cholmod|ldlt] [--csv FILE] [--iterations N] [--acceleration H]"
+                 " [--normal-weight W] [--middle-iterations M] [--timing-only]\n";
     return 2;
   }
   if (!solver.empty())
@@ -225,6 +232,7 @@ int main(int argc, char* argv[])
       morph->SetAccelerationHistory(acceleration);
     }
     morph->SetNormalWeight(normalWeight);
+    morph->SetMiddleFrameIterations(middle);
   }
   else
   {
@@ -251,7 +259,7 @@ int main(int argc, char* argv[])
   const std::string label = method == "Refined"
     ? method + "-N" + std::to_string(morph->GetRefinementIterations()) +
       (morph->GetAccelerationHistory() > 0 ? "-AA" + std::to_string(morph->GetAccelerationHistory()) : "") +
-      (normalWeight > 0 ? "-pull" : "")
+      (normalWeight > 0 ? "-pull" : "") + (middle > 0 ? "-M" + std::to_string(middle) : "")
     : method;
   if (timingOnly)
   {
@@ -314,26 +322,40 @@ int main(int argc, char* argv[])
 
   if (!csv.empty())
   {
+    std::string header = "mesh,method,iterations,acceleration,normal_weight,middle_iterations,triangles,backend,"
+                         "solver,normals_s,setup_s,frame_s,peak_MB,q_ratio,endpoint_error";
+    for (const char* t : { "0.25", "0.5", "0.75" })
+    {
+      for (const char* m : { "rms_length", "max_length", "p99_length", "mean_normal_deg", "max_normal_deg",
+             "area_drift", "volume_drift", "progress" })
+      {
+        header += std::string(",") + m + "@" + t;
+      }
+    }
+    header += ",max_candidates,total_candidates";
     const bool fresh = IsEmptyOrMissing(csv);
+    if (!fresh)
+    {
+      // Rows appended under another header would be read under the wrong names.
+      std::ifstream in(csv);
+      std::string existing;
+      std::getline(in, existing);
+      if (existing != header)
+      {
+        std::cerr << csv << ": its header is not this benchmark's; write to a new file\n";
+        return 1;
+      }
+    }
     std::ofstream out(csv, std::ios::app);
     if (fresh)
     {
-      out << "mesh,method,iterations,acceleration,normal_weight,triangles,backend,solver,normals_s,setup_s,"
-             "frame_s,peak_MB,q_ratio,endpoint_error";
-      for (const char* t : { "0.25", "0.5", "0.75" })
-      {
-        for (const char* m : { "rms_length", "max_length", "p99_length", "mean_normal_deg",
-               "max_normal_deg", "area_drift", "volume_drift", "progress" })
-        {
-          out << "," << m << "@" << t;
-        }
-      }
-      out << ",max_candidates,total_candidates\n";
+      out << header << "\n";
     }
     out << mesh << "," << method << ","
         << (method == "Refined" ? morph->GetRefinementIterations() : 0) << ","
         << (method == "Refined" ? morph->GetAccelerationHistory() : 0) << ","
-        << (method == "Refined" ? normalWeight : 0.0) << "," << triangles << "," << backend << ","
+        << (method == "Refined" ? normalWeight : 0.0) << "," << (method == "Refined" ? middle : 0) << ","
+        << triangles << "," << backend << ","
         << solverUsed << ","
         << normalsPass << "," << setup << "," << frame << "," << peak << "," << q << "," << endpoint;
     for (const imorph::FrameMetrics& m : at)

@@ -13,7 +13,7 @@ present). --parallel-frames reruns only the frames in parallel
 (parallel_frames.py), --continuity only the continuity measures
 (continuity.py), --cost only the adjacent rounds of the default's cost
 against plain N = 5 (cost_rounds.py), and regenerates the report with them.
---refined-variants N:H:W,... measures only those Refined variants on the real
+--refined-variants N:H:W[:M],... measures only those Refined variants on the real
 pairs and puts their rows in place of the same variants' in results.csv.
 
 The exit code is 1 when a target in the report is missed (each one printed;
@@ -49,6 +49,9 @@ SWEEP = ([(n, 0, 0.0) for n in PLAIN_SWEEP] + [(n, 5, 0.0) for n in ACCELERATED_
 # with the plain iteration's at the same error, which needs plain points on
 # both sides of it (else the nearest, at a larger error, is all there is).
 REAL_SWEEP = SWEEP + [(300, 0, 0.0)]
+# The middle-frame start (opt-in): (N, history, pull, middle-frame iterations).
+MIDDLE_SWEEP = [(4, 5, 0.0, 12), (5, 5, 0.0, 10), (30, 5, 0.0, 30)]
+REAL_SWEEP += MIDDLE_SWEEP
 # The best optimisation-based method we know, GOAST's NRIC (Sassen et al.
 # 2020: edge lengths and dihedral angles blended linearly, then Gauss-Newton),
 # as measured on this machine for issue 15: RMS edge error at t = 0.5, and
@@ -90,7 +93,7 @@ def run(cmd, env=None, **kw):
 
 
 def measure(build, out_csv, mesh, source, target, method, frames, solver=None, iterations=None,
-            normal_weight=None, acceleration=None):
+            normal_weight=None, acceleration=None, middle=None):
     cmd = [os.path.join(build, "bin", "MorphBenchmark"), "--mesh", mesh, source, target,
            "--method", method, "--frames", str(frames), "--csv", out_csv]
     if solver:
@@ -101,6 +104,8 @@ def measure(build, out_csv, mesh, source, target, method, frames, solver=None, i
         cmd += ["--acceleration", str(acceleration)]
     if normal_weight:
         cmd += ["--normal-weight", str(normal_weight)]
+    if middle:
+        cmd += ["--middle-iterations", str(middle)]
     run(cmd)
 
 
@@ -128,10 +133,11 @@ def median(values):
 
 
 def sweep(build, out_csv, mesh, source, target, frames, variants=SWEEP):
-    for n, h, w in variants:
+    for v in variants:
+        n, h, w = v[:3]
         # The slowest points need fewer frames for a stable median.
         measure(build, out_csv, mesh, source, target, "Refined", frames if n < 100 else max(3, frames // 4),
-                iterations=n, normal_weight=w, acceleration=h)
+                iterations=n, normal_weight=w, acceleration=h, middle=v[3] if len(v) > 3 else 0)
 
 
 def subdivide_poses(levels, prefix, poses):
@@ -168,12 +174,14 @@ def read_rows(path):
                 raise ValueError("%s row %d: %s is not finite (%s)" % (path, i + 1, key, value))
             row[key] = number
         row.setdefault("acceleration", 0.0)  # results from before the acceleration were plain
+        row.setdefault("middle_iterations", 0.0)  # and before the middle frame, from the gradient's frame
     return rows
 
 
-def find(rows, mesh, method, solver=None, iterations=None, normal_weight=0.0, acceleration=None):
+def find(rows, mesh, method, solver=None, iterations=None, normal_weight=0.0, acceleration=None, middle=0):
     """The row of a mesh and method; Refined rows default to the product's
-    default (DEFAULT_ITERATIONS, DEFAULT_ACCELERATION, no normal pull)."""
+    default (DEFAULT_ITERATIONS, DEFAULT_ACCELERATION, no normal pull, no
+    middle frame)."""
     if method == "Refined" and iterations is None:
         iterations = DEFAULT_ITERATIONS
     if method == "Refined" and acceleration is None:
@@ -184,7 +192,7 @@ def find(rows, mesh, method, solver=None, iterations=None, normal_weight=0.0, ac
         if solver is not None and r["solver"] != solver:
             continue
         if method == "Refined" and (r["iterations"] != iterations or r["normal_weight"] != normal_weight or
-                                    r["acceleration"] != acceleration):
+                                    r["acceleration"] != acceleration or r["middle_iterations"] != middle):
             continue
         if method != "Refined" and solver is None and r["solver"] == "ldlt":
             continue
@@ -195,8 +203,9 @@ def find(rows, mesh, method, solver=None, iterations=None, normal_weight=0.0, ac
 def variant_label(r):
     if r["method"] != "Refined":
         return r["method"]
-    return "Refined N=%d %s%s" % (r["iterations"], "AA%d" % r["acceleration"] if r["acceleration"] else "plain",
-                                  " pull %g" % r["normal_weight"] if r["normal_weight"] else "")
+    return "Refined N=%d %s%s%s" % (r["iterations"], "AA%d" % r["acceleration"] if r["acceleration"] else "plain",
+                                    " pull %g" % r["normal_weight"] if r["normal_weight"] else "",
+                                    " middle %d" % r["middle_iterations"] if r["middle_iterations"] else "")
 
 
 def fmt(x, digits=4):
@@ -283,13 +292,15 @@ def quality_sections(rows, meshes, real):
               "|---|---|---|---|---|---|---|---|---|---|---|"]
     for m in meshes:
         refined = sorted((r for r in rows if r["mesh"] == m and r["method"] == "Refined"),
-                         key=lambda r: (r["normal_weight"], r["acceleration"] != 0, r["acceleration"], r["iterations"]))
+                         key=lambda r: (r["middle_iterations"] != 0, r["normal_weight"], r["acceleration"] != 0,
+                                        r["acceleration"], r["iterations"]))
         for r in refined:
             lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
                 m, variant_label(r), fmt(r["rms_length@0.5"]), fmt(r["p99_length@0.5"]), fmt(r["max_length@0.5"]),
                 fmt(r["q_ratio"], 4), fmt(r["mean_normal_deg@0.5"]), fmt(r["area_drift@0.5"]),
                 fmt(r["volume_drift@0.5"]), fmt(1000 * r["frame_s"]), fmt(r["frame_s"] / r["normals_s"], 3)))
     lines += convergence_section(rows, real)
+    lines += middle_frame_section(rows, real)
     lines += ["", "## LeastSquares against DeformationGradient, metric by metric (t = 0.5)", "",
               "| mesh | metric | LeastSquares | DeformationGradient | better |", "|---|---|---|---|---|"]
     metrics = [("rms_length@0.5", "RMS edge-length error"), ("max_length@0.5", "max edge-length error"),
@@ -331,7 +342,8 @@ def plain_normal_at(rows, mesh, error):
     interpolated (in log error) between the plain points around it, or the
     plain point nearest in error when none lies on its far side."""
     pts = sorted((r["rms_length@0.5"], r["mean_normal_deg@0.5"]) for r in rows
-                 if r["mesh"] == mesh and r["method"] == "Refined" and r["acceleration"] == 0 and not r["normal_weight"])
+                 if r["mesh"] == mesh and r["method"] == "Refined" and r["acceleration"] == 0 and not r["normal_weight"]
+                 and not r["middle_iterations"])
     if not pts:
         return None
     for (e0, n0), (e1, n1) in zip(pts, pts[1:]):
@@ -339,6 +351,33 @@ def plain_normal_at(rows, mesh, error):
             w = (math.log(error) - math.log(e0)) / (math.log(e1) - math.log(e0))
             return n0 + w * (n1 - n0)
     return min(pts, key=lambda p: abs(math.log(p[0]) - math.log(error)))[1]
+
+
+def middle_frame_section(rows, real):
+    """The middle-frame start (opt-in) against the default, per pair and t."""
+    variants = sorted({(int(r["iterations"]), int(r["middle_iterations"])) for r in rows
+                       if r["method"] == "Refined" and r["middle_iterations"]})
+    if not variants:
+        return []
+    lines = ["", "## The middle-frame start (opt-in): accuracy for continuity", "",
+             "`MiddleFrameIterations` M refines the middle frame (t = 1/2) once at set-up with M accelerated",
+             "iterations; every frame then starts from the deformation gradient's frame with each triangle moved by",
+             "what the middle frame's differs by, turned along with its rotation and weighted 4 t (1 - t), and runs",
+             "its N iterations from there. RMS edge error at t = 0.25 / 0.5 / 0.75, Q/Q*, set-up and frame times",
+             "against the default (N = %d, no middle frame):" % DEFAULT_ITERATIONS, "",
+             "| mesh | variant | RMS t = 0.25 / 0.5 / 0.75 | Q/Q* | set-up (ms) | frame (ms) |", "|---|---|---|---|---|---|"]
+    for m in real:
+        for r in [find(rows, m, "Refined")] + [find(rows, m, "Refined", iterations=n, middle=k) for n, k in variants]:
+            if r:
+                lines.append("| %s | %s | %s / %s / %s | %s | %s | %s |" % (
+                    m, variant_label(r), fmt(r["rms_length@0.25"]), fmt(r["rms_length@0.5"]), fmt(r["rms_length@0.75"]),
+                    fmt(r["q_ratio"], 4), fmt(1000 * r["setup_s"]), fmt(1000 * r["frame_s"])))
+    lines += ["", "It is more accurate at every t for less time a frame, but less continuous in the poses (the",
+              "continuity section): a more isometric frame follows the noise of the interpolated lengths further.",
+              "The refinement's own convergence shows the same: on the elephant at k = 0.01 the plain iteration's",
+              "ratio grows from 0.58 at N = 30 to 0.65 at N = 100 and 1.44 at N = 300 (`MeasureContinuity elephant",
+              "... Refined:300:0:0`). Hence off by default."]
+    return lines
 
 
 def convergence_section(rows, real):
@@ -579,7 +618,7 @@ def draw_plots(rows, meshes, real, report_dir):
             for h, style, name in ((0, "s--", "plain"), (DEFAULT_ACCELERATION, "o-", "AA%d" % DEFAULT_ACCELERATION)):
                 pts = sorted((r["frame_s"] * 1000, r["rms_length@0.5"], r["iterations"]) for r in rows
                              if r["mesh"] == m and r["method"] == "Refined" and not r["normal_weight"]
-                             and r["acceleration"] == h)
+                             and r["acceleration"] == h and not r["middle_iterations"])
                 if pts:
                     ax.loglog([p[0] for p in pts], [p[1] for p in pts], style, label=name, markersize=4)
                     for p in pts:
@@ -682,14 +721,20 @@ def merge_rows(results, added):
     method and Refined variant) by the new ones, then removes `added`. The
     merged rows go to a new file that replaces `results` only when complete."""
     def key(row):
-        return tuple(row[k] for k in ("mesh", "method", "iterations", "acceleration", "normal_weight", "solver"))
+        return tuple(row.get(k, "0") for k in ("mesh", "method", "iterations", "acceleration", "normal_weight",
+                                                "middle_iterations", "solver"))
     with open(results, newline="") as f:
         reader = csv.DictReader(f)
         fields, rows = reader.fieldnames, list(reader)
     with open(added, newline="") as f:
         reader = csv.DictReader(f)
-        if reader.fieldnames != fields:
+        if not set(fields) <= set(reader.fieldnames):
             raise ValueError("%s: columns differ from %s" % (added, results))
+        # Columns added since `results` was measured: its rows had them at 0.
+        for r in rows:
+            for k in reader.fieldnames:
+                r.setdefault(k, "0")
+        fields = reader.fieldnames
         fresh = list(reader)
     replaced = {key(r) for r in fresh}
     merged = results + ".merging"
@@ -699,6 +744,14 @@ def merge_rows(results, added):
         writer.writerows([r for r in rows if key(r) not in replaced] + fresh)
     os.replace(merged, results)
     os.remove(added)
+
+
+def parse_variant(text):
+    """N:H:W or N:H:W:M (iterations, Anderson history, normal pull, middle-frame iterations)."""
+    v = text.split(":")
+    if len(v) not in (3, 4):
+        raise ValueError(text)
+    return (int(v[0]), int(v[1]), float(v[2])) + tuple(int(x) for x in v[3:])
 
 
 def cost_pairs(shared, out, real_pairs):
@@ -734,8 +787,9 @@ def main():
                    help="only the continuity measures; the rest of the report from REPORT's results.csv")
     p.add_argument("--cost", action="store_true",
                    help="only the adjacent rounds of the default's cost; the rest of the report from REPORT's results.csv")
-    p.add_argument("--refined-variants", metavar="N:H:W,...",
-                   help="only these Refined variants (iterations, Anderson history, normal pull) on the real pairs; "
+    p.add_argument("--refined-variants", metavar="N:H:W[:M],...",
+                   help="only these Refined variants (iterations, Anderson history, normal pull, middle-frame "
+                        "iterations) on the real pairs; "
                         "their rows replace those of the same variant in REPORT's results.csv")
     a = p.parse_args()
     report = a.report or a.out
@@ -746,10 +800,9 @@ def main():
             if not os.path.exists(os.path.join(report, "results.csv")):
                 p.error("--refined-variants: no results.csv in %s to put the rows in" % report)
             try:
-                variants = [(int(n), int(h), float(w)) for n, h, w in
-                            (item.split(":") for item in a.refined_variants.split(","))]
+                variants = [parse_variant(item) for item in a.refined_variants.split(",")]
             except ValueError:
-                p.error("--refined-variants: expected N:H:W,... such as 300:0:0, got %s" % a.refined_variants)
+                p.error("--refined-variants: expected N:H:W[:M],... such as 300:0:0, got %s" % a.refined_variants)
             rerun_part(a.out, report, "variants.csv", lambda csv_path: [
                 sweep(a.build, csv_path, mesh, source, target, 20, variants) for mesh, source, target in real_pairs])
             merge_rows(os.path.join(report, "results.csv"), os.path.join(report, "variants.csv"))

@@ -52,6 +52,7 @@ MorphOptions MorphOptionsOf(Filter* filter)
   options.CandidateBudget = static_cast<size_t>(filter->GetCandidateBudget());
   options.Refinement.Iterations = filter->GetRefinementIterations();
   options.Refinement.AccelerationHistory = filter->GetAccelerationHistory();
+  options.Refinement.MiddleIterations = filter->GetMiddleFrameIterations();
   options.Refinement.NormalWeight = filter->GetNormalWeight();
   options.RootPoint = static_cast<long long>(filter->GetRootPoint());
   return options;
@@ -80,6 +81,7 @@ void PrintMorphSettings(Filter* filter, std::ostream& os, vtkIndent indent)
   os << indent << "Method: " << name(MethodNames, 4, filter->GetMethod()) << "\n";
   os << indent << "RefinementIterations: " << filter->GetRefinementIterations() << "\n";
   os << indent << "AccelerationHistory: " << filter->GetAccelerationHistory() << "\n";
+  os << indent << "MiddleFrameIterations: " << filter->GetMiddleFrameIterations() << "\n";
   os << indent << "NormalWeight: " << filter->GetNormalWeight() << "\n";
   os << indent << "StitchingWeights: " << name(StitchingWeightNames, 3, filter->GetStitchingWeights()) << "\n";
   os << indent << "Reconstruction: " << name(ReconstructionNames, 2, filter->GetReconstruction()) << "\n";

@@ -270,6 +270,22 @@ public:
 
   ///@{
   /**
+   * REFINED only: iterations of the middle frame (t = 1/2), refined once when
+   * the poses are set up, for every frame to start from: each triangle of the
+   * deformation-gradient frame is moved by what the middle frame's differs
+   * by, carried along with its rotation and weighted 4 t (1 - t). Default 0
+   * (frames start from the deformation-gradient frame). 12, with 4
+   * RefinementIterations, gives about two thirds of the default's error at
+   * less than its cost a frame, for a longer set-up; but the morph is then
+   * less continuous in the poses: noise on a pose moves it further (see the
+   * benchmark report).
+   */
+  vtkSetClampMacro(MiddleFrameIterations, int, 0, 1000);
+  vtkGetMacro(MiddleFrameIterations, int);
+  ///@}
+
+  ///@{
+  /**
    * REFINED only: weight of the pull of each triangle's plane toward the
    * SLERP of its two normals. 0 (default) fits lengths best; 0.1 keeps
    * normals closer to their interpolation for a little length accuracy.
@@ -354,6 +370,7 @@ protected:
   int Method = REFINED;
   int RefinementIterations = 10;
   int AccelerationHistory = 5;
+  int MiddleFrameIterations = 0;
   double NormalWeight = 0.0;
   int Reconstruction = LEAST_SQUARES;
   int ArcWeights = DIHEDRAL_CHANGE;

@@ -150,6 +150,8 @@ public:
   vtkGetMacro(RefinementIterations, int);
   vtkSetClampMacro(AccelerationHistory, int, 0, 20);
   vtkGetMacro(AccelerationHistory, int);
+  vtkSetClampMacro(MiddleFrameIterations, int, 0, 1000);
+  vtkGetMacro(MiddleFrameIterations, int);
   vtkSetClampMacro(NormalWeight, double, 0.0, 10.0);
   vtkGetMacro(NormalWeight, double);
   vtkSetClampMacro(
@@ -188,6 +190,7 @@ protected:
   int Method = vtkIsometricMorph::REFINED;
   int RefinementIterations = 10;
   int AccelerationHistory = 5;
+  int MiddleFrameIterations = 0;
   double NormalWeight = 0.0;
   int Reconstruction = vtkIsometricMorph::LEAST_SQUARES;
   int ArcWeights = vtkIsometricMorph::DIHEDRAL_CHANGE;

@@ -63,6 +63,23 @@
           plain one, so the energy never rises.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="MiddleFrameIterations" command="SetMiddleFrameIterations"
+                         number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1000"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="Method" value="3"/>
+        </Hints>
+        <Documentation>
+          Refined only: iterations of the middle frame, refined once when the
+          poses are set up, for every frame to start from (0, the default:
+          frames start from the deformation-gradient frame). 12, with 4
+          refinement iterations, gives about two thirds of the default's
+          error at less than its cost a frame, for a longer set-up; but the
+          morph is then less continuous in the poses: noise on a pose moves
+          it further (see the benchmark report).
+        </Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="NormalWeight" command="SetNormalWeight"
                             number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0" max="10"/>
@@ -291,6 +308,7 @@
         <Property name="Method"/>
         <Property name="RefinementIterations"/>
         <Property name="AccelerationHistory"/>
+        <Property name="MiddleFrameIterations"/>
         <Property name="NormalWeight"/>
         <Property name="Reconstruction"/>
         <Property name="StitchingWeights"/>
@@ -427,6 +445,7 @@
         <Property name="Method"/>
         <Property name="RefinementIterations"/>
         <Property name="AccelerationHistory"/>
+        <Property name="MiddleFrameIterations"/>
         <Property name="NormalWeight"/>
         <Property name="Reconstruction"/>
         <Property name="StitchingWeights"/>

@@ -11,6 +11,7 @@ add_library(IsometricMorphCore OBJECT
   IsometricMorphCore.cxx
   IsometricRefinement.cxx
   KeyframeSpline.cxx
+  MiddleFrameStart.cxx
   MeshTopology.cxx
   MorphMethod.cxx
   PaperMethod.cxx

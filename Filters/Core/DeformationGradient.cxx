@@ -250,9 +250,53 @@ void DeformationGradientMorph::Setup(const MeshTopology& topo, const Points& x0,
 void DeformationGradientMorph::Evaluate(const MeshTopology& topo, double t, Points& x) const
 {
   Points edges;
+  this->Evaluate(topo, t, x, edges);
+}
+
+void DeformationGradientMorph::Evaluate(const MeshTopology& topo, double t, Points& x, Points& edges) const
+{
   this->FrameEdges(topo, t, edges);
+  this->StitchFrame(topo, t, edges, x);
+}
+
+void DeformationGradientMorph::StitchFrame(const MeshTopology& topo, double t, const Points& edges, Points& x) const
+{
   this->Stitching->StitchEdges(topo, edges, x);
   this->MoveCentroidsOntoLinearPath(t, x);
+}
+
+DeformationGradientMorph::Turn DeformationGradientMorph::TurnOf(int g, double s) const
+{
+  // Rodrigues' rotation by s theta about the axis, or by s (theta - 2 pi)
+  // the long way round, or a blend of the two. The long way's sine and
+  // cosine only where it is blended in (a few triangles at most): this runs
+  // every frame.
+  Turn turn;
+  turn.Axis = this->Axis.col(g);
+  turn.LongWeight = this->LongWeight[g];
+  const double w = turn.LongWeight;
+  const double angle = s * (w < 1.0 ? this->Angle[g] : this->Angle[g] - 2.0 * M_PI);
+  turn.Cos = std::cos(angle);
+  turn.Sin = std::sin(angle);
+  if (w > 0.0 && w < 1.0)
+  {
+    const double longAngle = s * (this->Angle[g] - 2.0 * M_PI);
+    turn.LongCos = std::cos(longAngle);
+    turn.LongSin = std::sin(longAngle);
+  }
+  return turn;
+}
+
+Vec3 DeformationGradientMorph::Turn::Apply(const Vec3& v) const
+{
+  const Vec3 across = this->Axis.cross(v), along = this->Axis.dot(v) * this->Axis;
+  const Vec3 turned = this->Cos * v + this->Sin * across + (1.0 - this->Cos) * along;
+  if (!(this->LongWeight > 0.0 && this->LongWeight < 1.0))
+  {
+    return turned;
+  }
+  const Vec3 longTurned = this->LongCos * v + this->LongSin * across + (1.0 - this->LongCos) * along;
+  return (1.0 - this->LongWeight) * turned + this->LongWeight * longTurned;
 }
 
 void DeformationGradientMorph::FrameEdges(const MeshTopology& topo, double t, Points& edges) const
@@ -262,24 +306,27 @@ void DeformationGradientMorph::FrameEdges(const MeshTopology& topo, double t, Po
   ForEachBlock(m, 0, [&](int begin, int end) {
     for (int g = begin; g < end; ++g)
     {
-      // Rodrigues' rotation by t theta about the axis of (1 - t) e + t S e,
-      // or by t (theta - 2 pi) the long way round, or a blend of the two.
-      // The long way's sine and cosine only where it is blended in (a few
-      // triangles at most): this runs every frame.
-      const Vec3 axis = this->Axis.col(g);
-      const double w = this->LongWeight[g];
-      const bool blend = w > 0.0 && w < 1.0;
-      const double turn = t * (w < 1.0 ? this->Angle[g] : this->Angle[g] - 2.0 * M_PI);
-      const double c = std::cos(turn), s = std::sin(turn);
-      const double longTurn = blend ? t * (this->Angle[g] - 2.0 * M_PI) : 0.0;
-      const double cl = blend ? std::cos(longTurn) : 1.0, sl = blend ? std::sin(longTurn) : 0.0;
+      const Turn turn = this->TurnOf(g, t);
       for (int k = 0; k < 3; ++k)
       {
-        const Vec3 v = (1.0 - t) * this->Edge0.col(3 * g + k) + t * this->StretchedEdge0.col(3 * g + k);
-        const Vec3 across = axis.cross(v), along = axis.dot(v) * axis;
-        const Vec3 turned = c * v + s * across + (1.0 - c) * along;
         edges.col(3 * g + k) =
-          blend ? Vec3((1.0 - w) * turned + w * (cl * v + sl * across + (1.0 - cl) * along)) : turned;
+          turn.Apply((1.0 - t) * this->Edge0.col(3 * g + k) + t * this->StretchedEdge0.col(3 * g + k));
+      }
+    }
+  });
+}
+
+void DeformationGradientMorph::AddTurnedOffsets(
+  double t, double from, double weight, const Points& offsets, Points& edges) const
+{
+  const int m = static_cast<int>(offsets.cols() / 3);
+  ForEachBlock(m, 0, [&](int begin, int end) {
+    for (int g = begin; g < end; ++g)
+    {
+      const Turn turn = this->TurnOf(g, t - from);
+      for (int k = 0; k < 3; ++k)
+      {
+        edges.col(3 * g + k) += weight * turn.Apply(offsets.col(3 * g + k));
       }
     }
   });

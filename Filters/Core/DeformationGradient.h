@@ -47,6 +47,20 @@ public:
   /// S(t) into x. On entry x holds the linear blend (1 - t) S0 + t S1 (the
   /// caller has it already; the pinned points start there).
   void Evaluate(const MeshTopology& topo, double t, Points& x) const;
+  /// The same with the frame's triangles in `edges` (storage kept from one
+  /// frame to the next: at a million triangles, 100 MB).
+  void Evaluate(const MeshTopology& topo, double t, Points& x, Points& edges) const;
+
+  /// The frame's triangles before they are stitched, into `edges`: column
+  /// 3g + k is edge k of triangle g, rotated by R(t).
+  void FrameEdges(const MeshTopology& topo, double t, Points& edges) const;
+  /// Adds to `edges` `weight` times `offsets` (per half-edge, as in the frame
+  /// at t = `from`) turned on with their triangle's rotation from `from` to
+  /// t: what a triangle of that frame differs by, carried along as it turns.
+  void AddTurnedOffsets(double t, double from, double weight, const Points& offsets, Points& edges) const;
+  /// The points whose edges best fit `edges` (x holds the linear blend on
+  /// entry), each piece's centroid on its linear path at t.
+  void StitchFrame(const MeshTopology& topo, double t, const Points& edges, Points& x) const;
 
   /// The factorised Poisson system, for further solves on the same mesh
   /// (the isometric refinement).
@@ -61,9 +75,14 @@ public:
   void MoveCentroidsTo(const Points& centroids, Points& x) const;
 
 private:
-  /// The frame's triangles before they are stitched, into `edges`: column
-  /// 3g + k is edge k of triangle g, rotated by R(t).
-  void FrameEdges(const MeshTopology& topo, double t, Points& edges) const;
+  /// A triangle's rotation by s times its angle (both ways round, blended).
+  struct Turn
+  {
+    Vec3 Axis;
+    double Cos, Sin, LongWeight, LongCos = 1.0, LongSin = 0.0;
+    Vec3 Apply(const Vec3& v) const;
+  };
+  Turn TurnOf(int g, double s) const;
 
   Points Axis;                           // unit rotation axis per triangle
   Eigen::VectorXd Angle;                 // rotation angle per triangle, in [0, pi]

@@ -25,6 +25,7 @@ private:
   PoissonWeights Weights;
   const MeshTopology* Topology = nullptr;
   DeformationGradientMorph Gradient;
+  Points Edges; // the frame's triangles, storage kept from frame to frame
 };
 }
 

@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "IsometricRefinement.h"
 
-#include "AndersonAcceleration.h"
 #include "ParallelBlocks.h"
 #include "Slerp.h"
 
@@ -10,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -123,13 +123,22 @@ double LocalStepAt(const MeshTopology& topo, const Eigen::VectorXd& lengths, con
 template <typename Place>
 RefinementReport Refine(const MeshTopology& topo, const DeformationGradientMorph& start,
   const Eigen::VectorXd& lengths, const Points& normals, const RefinementOptions& options, Points& x,
-  Place&& place)
+  RefinementWorkspace* workspace, Place&& place)
 {
   const int m = static_cast<int>(topo.Cells.size());
   RefinementReport report;
-  Points edges(3, 3 * m);
+  std::unique_ptr<RefinementWorkspace> own;
+  if (!workspace)
+  {
+    own = std::make_unique<RefinementWorkspace>(options);
+    workspace = own.get();
+  }
+  Points& edges = workspace->Edges;
+  Points& g = workspace->Image;
+  edges.resize(3, 3 * m);
   const bool accelerate = options.AccelerationHistory > 0;
-  AndersonAcceleration anderson(options.AccelerationHistory, options.Threads);
+  AndersonAcceleration& anderson = workspace->Acceleration;
+  anderson.Restart();
   bool accelerated = false; // whether x is a combination, not a plain image
   double accepted = std::numeric_limits<double>::infinity();
   for (int iteration = 0; iteration < options.Iterations; ++iteration)
@@ -144,7 +153,7 @@ RefinementReport Refine(const MeshTopology& topo, const DeformationGradientMorph
     }
     accepted = e;
     report.Energies.push_back(e);
-    Points g = x;
+    g = x; // the anchored points
     start.Stitcher().StitchEdges(topo, edges, g);
     place(g);
     // The first step's pair stays out of the combinations: the start is
@@ -153,7 +162,7 @@ RefinementReport Refine(const MeshTopology& topo, const DeformationGradientMorph
     // it converge more slowly (on the horse, at 10 iterations, a 1% larger
     // error).
     accelerated = accelerate && iteration >= 1 && iteration + 1 < options.Iterations && anderson.Accelerate(x, g);
-    x = std::move(g);
+    x.swap(g);
   }
   return report;
 }
@@ -161,24 +170,32 @@ RefinementReport Refine(const MeshTopology& topo, const DeformationGradientMorph
 
 RefinementReport RefineTowardShapeSpace(const MeshTopology& topo, const DeformationGradientMorph& start,
   const Eigen::VectorXd& lengths, const Points& normals, double t, const RefinementOptions& options,
-  Points& x)
+  Points& x, RefinementWorkspace* workspace)
 {
-  return Refine(
-    topo, start, lengths, normals, options, x, [&](Points& y) { start.MoveCentroidsOntoLinearPath(t, y); });
+  return Refine(topo, start, lengths, normals, options, x, workspace,
+    [&](Points& y) { start.MoveCentroidsOntoLinearPath(t, y); });
 }
 
 RefinementReport RefineFromDeformationGradient(const MeshTopology& topo, const DeformationGradientMorph& start,
-  const Eigen::VectorXd& lengths, const Points& normals, double t, const RefinementOptions& options, Points& x)
+  const Eigen::VectorXd& lengths, const Points& normals, double t, const RefinementOptions& options, Points& x,
+  RefinementWorkspace* workspace)
 {
-  start.Evaluate(topo, t, x);
-  return RefineTowardShapeSpace(topo, start, lengths, normals, t, options, x);
+  if (workspace)
+  {
+    start.Evaluate(topo, t, x, workspace->Edges);
+  }
+  else
+  {
+    start.Evaluate(topo, t, x);
+  }
+  return RefineTowardShapeSpace(topo, start, lengths, normals, t, options, x, workspace);
 }
 
 RefinementReport RefineKeepingCentroids(const MeshTopology& topo, const DeformationGradientMorph& start,
-  const Eigen::VectorXd& lengths, const RefinementOptions& options, Points& x)
+  const Eigen::VectorXd& lengths, const RefinementOptions& options, Points& x, RefinementWorkspace* workspace)
 {
   const Points centroids = start.CentroidsOf(x);
-  return Refine(
-    topo, start, lengths, Points(), options, x, [&](Points& y) { start.MoveCentroidsTo(centroids, y); });
+  return Refine(topo, start, lengths, Points(), options, x, workspace,
+    [&](Points& y) { start.MoveCentroidsTo(centroids, y); });
 }
 }

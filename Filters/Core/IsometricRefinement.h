@@ -15,6 +15,7 @@
 #ifndef imorph_IsometricRefinement_h
 #define imorph_IsometricRefinement_h
 
+#include "AndersonAcceleration.h"
 #include "DeformationGradient.h"
 
 #include <vector>
@@ -23,9 +24,16 @@ namespace imorph
 {
 struct RefinementOptions
 {
-  /// Global solves (each after one local step). 10 accelerated ones reach
-  /// the error of 30 plain ones (the benchmark report).
+  /// Global solves per frame (each after one local step). 10 accelerated
+  /// ones reach the error of 30 plain ones (the benchmark report).
   int Iterations = 10;
+  /// Iterations of the middle frame at set-up, for frames to start from it
+  /// (MiddleFrameStart); 0: frames start from the deformation gradient's
+  /// frame. 12 with 4 a frame: about two thirds of the default's error, at
+  /// less than the default's cost a frame, but less continuous in the poses
+  /// (a more isometric frame follows the noise of the lengths further; the
+  /// benchmark report).
+  int MiddleIterations = 0;
   /// Past steps the Anderson acceleration combines (0: plain local/global
   /// iterations, as in the classic as-rigid-as-possible solver).
   int AccelerationHistory = 5;
@@ -53,11 +61,27 @@ struct RefinementReport
   double FinalEnergy() const { return this->Energies.empty() ? 0.0 : this->Energies.back(); }
 };
 
+/// Storage the iterations reuse from one frame to the next: the triangles'
+/// fitted edges, the image of each step and the acceleration's history. At a
+/// million triangles that is half a gigabyte, and fresh memory for every
+/// frame is paid for again in page faults (on a virtual machine, a fifth of
+/// the frame). It holds nothing a frame reads: frames stay independent.
+struct RefinementWorkspace
+{
+  explicit RefinementWorkspace(const RefinementOptions& options)
+    : Acceleration(options.AccelerationHistory, options.Threads)
+  {
+  }
+  Points Edges, Image;
+  AndersonAcceleration Acceleration;
+};
+
 /// Refines x in place. `lengths`: interpolated length of every edge at t;
 /// `normals`: the SLERP of the normals at t (used only with a normal weight).
+/// `workspace`: made for these options, or null for storage of its own.
 RefinementReport RefineTowardShapeSpace(const MeshTopology& topo, const DeformationGradientMorph& start,
   const Eigen::VectorXd& lengths, const Points& normals, double t, const RefinementOptions& options,
-  Points& x);
+  Points& x, RefinementWorkspace* workspace = nullptr);
 
 /// The same from the deformation gradient's morph at t (`start` set up with
 /// pooled rotations): x holds the linear blend on entry (the anchored
@@ -67,13 +91,15 @@ RefinementReport RefineTowardShapeSpace(const MeshTopology& topo, const Deformat
 /// flat triangle would turn with the slightest noise. With no iterations, x
 /// is the deformation gradient's morph.
 RefinementReport RefineFromDeformationGradient(const MeshTopology& topo, const DeformationGradientMorph& start,
-  const Eigen::VectorXd& lengths, const Points& normals, double t, const RefinementOptions& options, Points& x);
+  const Eigen::VectorXd& lengths, const Points& normals, double t, const RefinementOptions& options, Points& x,
+  RefinementWorkspace* workspace = nullptr);
 
 /// The same iterations from any x toward `lengths` (no normal pull), each
 /// piece keeping the centroid it has in x: for starts that are not this
 /// pair's own morph, such as a spline through keyframes in their places.
 RefinementReport RefineKeepingCentroids(const MeshTopology& topo, const DeformationGradientMorph& start,
-  const Eigen::VectorXd& lengths, const RefinementOptions& options, Points& x);
+  const Eigen::VectorXd& lengths, const RefinementOptions& options, Points& x,
+  RefinementWorkspace* workspace = nullptr);
 }
 
 #endif

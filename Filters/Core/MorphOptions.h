@@ -51,6 +51,7 @@ inline bool operator==(const MorphOptions& a, const MorphOptions& b)
     a.MorphReconstruction == b.MorphReconstruction && a.ArcWeighting == b.ArcWeighting &&
     a.CandidateBudget == b.CandidateBudget && a.GradientWeighting == b.GradientWeighting &&
     a.Refinement.Iterations == b.Refinement.Iterations &&
+    a.Refinement.MiddleIterations == b.Refinement.MiddleIterations &&
     a.Refinement.AccelerationHistory == b.Refinement.AccelerationHistory &&
     a.Refinement.NormalWeight == b.Refinement.NormalWeight &&
     a.Refinement.Threads == b.Refinement.Threads && a.Refinement.PoissonWeighting == b.Refinement.PoissonWeighting &&

@@ -23,6 +23,14 @@ void RefinedMethod::Setup(const PosePair& poses, const ProgressCallback& progres
   // then continuous in the poses, and more isometric.
   this->Gradient.Setup(
     topo, poses.Source, poses.Target, this->Options.PoissonWeighting, DeformationGradientMorph::PoolingWeight);
+  ReportProgress(progress, 0.6);
+  this->Middle = MiddleFrameStart();
+  if (!this->FromShapeSpace)
+  {
+    const ShapeSpacePoint& s = this->Encoded.At(0.5);
+    this->Middle.Setup(topo, this->Gradient, s.Lengths, s.Normals, 0.5 * (poses.Source + poses.Target),
+      this->Options, this->Workspace);
+  }
 }
 
 void RefinedMethod::Evaluate(double t, MorphFrame& frame, const ProgressCallback& progress)
@@ -39,15 +47,16 @@ void RefinedMethod::Evaluate(double t, MorphFrame& frame, const ProgressCallback
     frame.Statistics.emplace_back("ClampedPlacements", this->Soup.ClampedTriangles);
     ReportProgress(progress, 0.4);
     report = RefineTowardShapeSpace(
-      *this->Topology, this->Gradient, s.Lengths, s.Normals, t, this->Options, frame.Positions);
+      *this->Topology, this->Gradient, s.Lengths, s.Normals, t, this->Options, frame.Positions, &this->Workspace);
   }
   else
   {
     frame.Statistics.emplace_back("ClampedPlacements", 0.0); // no triangle is placed
     ReportProgress(progress, 0.4);
     // frame.Positions holds the linear blend, where the anchored points start.
-    report = RefineFromDeformationGradient(
-      *this->Topology, this->Gradient, s.Lengths, s.Normals, t, this->Options, frame.Positions);
+    this->Middle.Evaluate(*this->Topology, this->Gradient, t, frame.Positions, this->Workspace.Edges);
+    report = RefineTowardShapeSpace(
+      *this->Topology, this->Gradient, s.Lengths, s.Normals, t, this->Options, frame.Positions, &this->Workspace);
   }
   frame.Statistics.emplace_back("RefinementEnergy", report.FinalEnergy());
   frame.Statistics.emplace_back("RejectedAcceleratedSteps", report.RejectedSteps);

@@ -9,6 +9,7 @@
 
 #include "DeformationGradient.h"
 #include "IsometricRefinement.h"
+#include "MiddleFrameStart.h"
 #include "MorphMethod.h"
 #include "ShapeSpaceEncoding.h"
 #include "TreePlacement.h"
@@ -23,6 +24,7 @@ public:
   RefinedMethod(const RefinementOptions& options, DualTree::ArcWeights weights)
     : Options(options)
     , Weights(weights)
+    , Workspace(options)
   {
   }
   void Setup(const PosePair& poses, const ProgressCallback& progress) override;
@@ -36,12 +38,14 @@ private:
   DualTree::ArcWeights Weights;
   const MeshTopology* Topology = nullptr;
   DeformationGradientMorph Gradient;
+  MiddleFrameStart Middle;
   EncodedPoses Encoded;
   /// The exact start, where the dual graph is a tree.
   bool FromShapeSpace = false;
   TreePlacementPlan Placement;
   std::unique_ptr<LeastSquaresStitching> Stitching;
   TriangleSoup Soup;
+  RefinementWorkspace Workspace;
 };
 }
 

@@ -137,20 +137,51 @@ int main()
     test::Check((x.array() == single.array()).all(), "camel, 30 accelerated iterations: one thread or many: bit-identical");
   }
 
+  // The middle-frame start: 4 iterations a frame from the middle frame
+  // refined with 12 are more accurate at t = 0.25 and 0.5 than the default
+  // (measured 0.002425 and 0.002586 on the horse; the default 0.002842 and
+  // 0.003274), with exact endpoints and a rigid motion kept rigid.
+  MorphOptions middle = Refined(4);
+  middle.Refinement.MiddleIterations = 12;
+  {
+    IsometricMorphCore core, plain;
+    core.Setup(horse.X, gallop.X, horse.Cells, middle);
+    plain.Setup(horse.X, gallop.X, horse.Cells, Refined(RefinementOptions().Iterations));
+    test::CheckAtMost(RelativeMaxDistance(core.Evaluate(0.0).Positions, core.Source()), 1e-9,
+      "middle frame: |S(0) - S0| / diagonal");
+    test::CheckAtMost(RelativeMaxDistance(core.Evaluate(1.0).Positions, core.AlignedTarget()), 1e-9,
+      "middle frame: |S(1) - aligned S1| / diagonal");
+    for (const auto& [t, bound] : { std::make_pair(0.25, 0.00245), std::make_pair(0.5, 0.0026) })
+    {
+      auto rms = [&](IsometricMorphCore& c) {
+        return MeasureFrame(c.Topology(), c.Source(), c.AlignedTarget(), c.Evaluate(t).Positions, t)
+          .RelativeRmsLengthError;
+      };
+      const double withMiddle = rms(core), byDefault = rms(plain);
+      std::cout << "horse at t = " << t << ": middle frame " << withMiddle << ", default " << byDefault << "\n";
+      test::CheckAtMost(withMiddle, bound, "horse, middle frame: error at t = " + test::Num(t));
+      test::CheckAtMost(withMiddle, byDefault, "horse, middle frame: error / the default's at t = " + test::Num(t));
+    }
+  }
+  test::CheckRigidMotionKeepsLengths(horse, middle, 1e-9, "Refined from the middle frame");
+
   // Determinism: t = 0.5 is the same whatever came before, and whatever the
-  // number of threads of the local step.
-  IsometricMorphCore a, b;
-  a.Setup(horse.X, gallop.X, horse.Cells, Refined(5));
-  MorphOptions oneThread = Refined(5);
-  oneThread.Refinement.Threads = 1;
-  b.Setup(horse.X, gallop.X, horse.Cells, oneThread);
-  a.Evaluate(0.2);
-  const Points afterLow = a.Evaluate(0.5).Positions;
-  a.Evaluate(0.9);
-  const Points afterHigh = a.Evaluate(0.5).Positions;
-  const Points single = b.Evaluate(0.5).Positions;
-  test::Check((afterLow.array() == afterHigh.array()).all(),
-    "t = 0.5 after t = 0.2 and after t = 0.9: bit-identical");
-  test::Check((afterLow.array() == single.array()).all(), "one thread or many: bit-identical");
+  // number of threads of the local step; with the middle frame too.
+  for (const MorphOptions& options : { Refined(5), middle })
+  {
+    IsometricMorphCore a, b;
+    a.Setup(horse.X, gallop.X, horse.Cells, options);
+    MorphOptions oneThread = options;
+    oneThread.Refinement.Threads = 1;
+    b.Setup(horse.X, gallop.X, horse.Cells, oneThread);
+    a.Evaluate(0.2);
+    const Points afterLow = a.Evaluate(0.5).Positions;
+    a.Evaluate(0.9);
+    const Points afterHigh = a.Evaluate(0.5).Positions;
+    const Points single = b.Evaluate(0.5).Positions;
+    test::Check((afterLow.array() == afterHigh.array()).all(),
+      "t = 0.5 after t = 0.2 and after t = 0.9: bit-identical");
+    test::Check((afterLow.array() == single.array()).all(), "one thread or many: bit-identical");
+  }
   return test::Finish("TestRefinement");
 }

@@ -46,6 +46,7 @@ FLOORS = [
         "TreePlacement": "triangles along the dual tree, anchors",
         "PaperReconstruction": "the paper's candidates and averages",
         "IsometricRefinement": "local/global steps toward the lengths",
+        "MiddleFrameStart": "frames started from the refined middle frame",
     }),
     ("the method interface", {
         "MorphMethod": "Setup(poses), Evaluate(t, frame)",

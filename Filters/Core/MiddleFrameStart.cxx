@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "MiddleFrameStart.h"
+
+namespace imorph
+{
+void MiddleFrameStart::Setup(const MeshTopology& topo, const DeformationGradientMorph& gradient,
+  const Eigen::VectorXd& lengths, const Points& normals, const Points& blend, const RefinementOptions& options,
+  RefinementWorkspace& workspace)
+{
+  this->Offsets.resize(3, 0);
+  if (options.MiddleIterations <= 0)
+  {
+    return; // frames start from the gradient's own
+  }
+  RefinementOptions middle = options;
+  middle.Iterations = options.MiddleIterations;
+  Points x = blend;
+  RefineFromDeformationGradient(topo, gradient, lengths, normals, 0.5, middle, x, &workspace);
+  const int m = static_cast<int>(topo.Cells.size());
+  gradient.FrameEdges(topo, 0.5, this->Offsets);
+  for (int g = 0; g < m; ++g)
+  {
+    const Triangle& c = topo.Cells[g];
+    for (int k = 0; k < 3; ++k)
+    {
+      this->Offsets.col(3 * g + k) = (x.col(c[(k + 1) % 3]) - x.col(c[k])) - this->Offsets.col(3 * g + k);
+    }
+  }
+}
+
+void MiddleFrameStart::Evaluate(
+  const MeshTopology& topo, const DeformationGradientMorph& gradient, double t, Points& x, Points& edges) const
+{
+  gradient.FrameEdges(topo, t, edges);
+  if (this->Offsets.cols() > 0)
+  {
+    gradient.AddTurnedOffsets(t, 0.5, 4.0 * t * (1.0 - t), this->Offsets, edges);
+  }
+  gradient.StitchFrame(topo, t, edges, x);
+}
+}
