@@ -50,7 +50,7 @@ SWEEP = ([(n, 0, 0.0) for n in PLAIN_SWEEP] + [(n, 5, 0.0) for n in ACCELERATED_
 # both sides of it (else the nearest, at a larger error, is all there is).
 REAL_SWEEP = SWEEP + [(300, 0, 0.0)]
 # The middle-frame start (opt-in): (N, history, pull, middle-frame iterations).
-MIDDLE_SWEEP = [(4, 5, 0.0, 12), (5, 5, 0.0, 10), (30, 5, 0.0, 30)]
+MIDDLE_SWEEP = [(3, 5, 0.0, 8), (4, 5, 0.0, 12), (5, 5, 0.0, 10), (30, 5, 0.0, 30)]
 REAL_SWEEP += MIDDLE_SWEEP
 # The best optimisation-based method we know, GOAST's NRIC (Sassen et al.
 # 2020: edge lengths and dihedral angles blended linearly, then Gauss-Newton),
@@ -372,11 +372,17 @@ def middle_frame_section(rows, real):
                 lines.append("| %s | %s | %s / %s / %s | %s | %s | %s |" % (
                     m, variant_label(r), fmt(r["rms_length@0.25"]), fmt(r["rms_length@0.5"]), fmt(r["rms_length@0.75"]),
                     fmt(r["q_ratio"], 4), fmt(1000 * r["setup_s"]), fmt(1000 * r["frame_s"])))
-    lines += ["", "It is more accurate at every t for less time a frame, but less continuous in the poses (the",
-              "continuity section): a more isometric frame follows the noise of the interpolated lengths further.",
-              "The refinement's own convergence shows the same: on the elephant at k = 0.01 the plain iteration's",
-              "ratio grows from 0.58 at N = 30 to 0.65 at N = 100 and 1.44 at N = 300 (`MeasureContinuity elephant",
-              "... Refined:300:0:0`). Hence off by default."]
+    lines += ["", "Its error varies less with t than the default's (whose error peaks near t = 0.4, where the",
+              "gradient's frame is furthest from isometric), so Q/Q* is lower at the same error at t = 0.5; and a",
+              "frame costs less than half the default's. But the more isometric a frame, the less continuous the",
+              "morph is in the poses (the continuity section): it follows the noise of the interpolated lengths",
+              "further, where the surface is nearly flat. The refinement's own convergence shows the same: on the",
+              "elephant at k = 0.01 the plain iteration's ratio grows from 0.58 at N = 30 to 0.65 at N = 100 and",
+              "1.44 at N = 300 (`MeasureContinuity elephant ... Refined:300:0:0`). No setting measured met both the",
+              "accuracy target (the default's error at most plain N = 30's) and the continuity targets on the",
+              "camel: N = 3 from a middle frame of 8 keeps the camel's largest move at k = 0.01 under 0.2 and the",
+              "horse's Q/Q* under 1.015, but its error at t = 0.5 exceeds plain N = 30's on the horse and the camel.",
+              "Hence off by default: a choice for accuracy at speed, where the poses are clean."]
     return lines
 
 

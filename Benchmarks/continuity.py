@@ -14,6 +14,7 @@ import subprocess
 METHODS = [("Refined", "Refined (default)"), ("RefinedPlain", "Refined, its iterations not accelerated"),
            ("RefinedPlain30", "Refined, 30 iterations not accelerated"),
            ("RefinedPlain100", "Refined, 100 iterations not accelerated"),
+           ("Refined:3:5:8", "Refined, 3 iterations from the middle frame (8)"),
            ("Refined:4:5:12", "Refined, 4 iterations from the middle frame (12)"),
            ("DeformationGradient", "DeformationGradient"),
            ("LeastSquares", "ShapeSpace, the paper's tree"),
