@@ -287,18 +287,6 @@ DeformationGradientMorph::Turn DeformationGradientMorph::TurnOf(int g, double s)
   return turn;
 }
 
-Vec3 DeformationGradientMorph::Turn::Apply(const Vec3& v) const
-{
-  const Vec3 across = this->Axis.cross(v), along = this->Axis.dot(v) * this->Axis;
-  const Vec3 turned = this->Cos * v + this->Sin * across + (1.0 - this->Cos) * along;
-  if (!(this->LongWeight > 0.0 && this->LongWeight < 1.0))
-  {
-    return turned;
-  }
-  const Vec3 longTurned = this->LongCos * v + this->LongSin * across + (1.0 - this->LongCos) * along;
-  return (1.0 - this->LongWeight) * turned + this->LongWeight * longTurned;
-}
-
 void DeformationGradientMorph::FrameEdges(const MeshTopology& topo, double t, Points& edges) const
 {
   const int m = static_cast<int>(topo.Cells.size());

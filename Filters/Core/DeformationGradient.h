@@ -80,7 +80,17 @@ private:
   {
     Vec3 Axis;
     double Cos, Sin, LongWeight, LongCos = 1.0, LongSin = 0.0;
-    Vec3 Apply(const Vec3& v) const;
+    Vec3 Apply(const Vec3& v) const
+    {
+      const Vec3 across = this->Axis.cross(v), along = this->Axis.dot(v) * this->Axis;
+      const Vec3 turned = this->Cos * v + this->Sin * across + (1.0 - this->Cos) * along;
+      if (!(this->LongWeight > 0.0 && this->LongWeight < 1.0))
+      {
+        return turned;
+      }
+      const Vec3 longTurned = this->LongCos * v + this->LongSin * across + (1.0 - this->LongCos) * along;
+      return (1.0 - this->LongWeight) * turned + this->LongWeight * longTurned;
+    }
   };
   Turn TurnOf(int g, double s) const;
 

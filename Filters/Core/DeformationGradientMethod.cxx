@@ -12,7 +12,7 @@ void DeformationGradientMethod::Setup(const PosePair& poses, const ProgressCallb
 
 void DeformationGradientMethod::Evaluate(double t, MorphFrame& frame, const ProgressCallback&)
 {
-  this->Gradient.Evaluate(*this->Topology, t, frame.Positions, this->Edges); // starts from the linear blend
+  this->Gradient.Evaluate(*this->Topology, t, frame.Positions); // starts from the linear blend
   frame.Statistics.emplace_back("ClampedPlacements", 0.0);     // no triangle is placed
 }
 }

@@ -25,7 +25,6 @@ private:
   PoissonWeights Weights;
   const MeshTopology* Topology = nullptr;
   DeformationGradientMorph Gradient;
-  Points Edges; // the frame's triangles, storage kept from frame to frame
 };
 }
 

@@ -61,11 +61,11 @@ struct RefinementReport
   double FinalEnergy() const { return this->Energies.empty() ? 0.0 : this->Energies.back(); }
 };
 
-/// Storage the iterations reuse from one frame to the next: the triangles'
-/// fitted edges, the image of each step and the acceleration's history. At a
-/// million triangles that is half a gigabyte, and fresh memory for every
-/// frame is paid for again in page faults (on a virtual machine, a fifth of
-/// the frame). It holds nothing a frame reads: frames stay independent.
+/// Storage for one frame's iterations: the triangles' fitted edges (the
+/// start's too), the image of each step and the acceleration's history.
+/// Made once per frame, not per step: at a million triangles each step
+/// would otherwise map 100 MB afresh. Not kept between frames, whose
+/// measures and output would then come on top of it (the peak memory).
 struct RefinementWorkspace
 {
   explicit RefinementWorkspace(const RefinementOptions& options)

@@ -28,8 +28,9 @@ void RefinedMethod::Setup(const PosePair& poses, const ProgressCallback& progres
   if (!this->FromShapeSpace)
   {
     const ShapeSpacePoint& s = this->Encoded.At(0.5);
+    RefinementWorkspace workspace(this->Options);
     this->Middle.Setup(topo, this->Gradient, s.Lengths, s.Normals, 0.5 * (poses.Source + poses.Target),
-      this->Options, this->Workspace);
+      this->Options, workspace);
   }
 }
 
@@ -40,6 +41,7 @@ void RefinedMethod::Evaluate(double t, MorphFrame& frame, const ProgressCallback
     ? this->Encoded.At(t)
     : this->Encoded.LengthsAt(t);
   RefinementReport report;
+  RefinementWorkspace workspace(this->Options);
   if (this->FromShapeSpace)
   {
     this->Placement.Place(s, this->Soup);
@@ -47,16 +49,16 @@ void RefinedMethod::Evaluate(double t, MorphFrame& frame, const ProgressCallback
     frame.Statistics.emplace_back("ClampedPlacements", this->Soup.ClampedTriangles);
     ReportProgress(progress, 0.4);
     report = RefineTowardShapeSpace(
-      *this->Topology, this->Gradient, s.Lengths, s.Normals, t, this->Options, frame.Positions, &this->Workspace);
+      *this->Topology, this->Gradient, s.Lengths, s.Normals, t, this->Options, frame.Positions, &workspace);
   }
   else
   {
     frame.Statistics.emplace_back("ClampedPlacements", 0.0); // no triangle is placed
     ReportProgress(progress, 0.4);
     // frame.Positions holds the linear blend, where the anchored points start.
-    this->Middle.Evaluate(*this->Topology, this->Gradient, t, frame.Positions, this->Workspace.Edges);
+    this->Middle.Evaluate(*this->Topology, this->Gradient, t, frame.Positions, workspace.Edges);
     report = RefineTowardShapeSpace(
-      *this->Topology, this->Gradient, s.Lengths, s.Normals, t, this->Options, frame.Positions, &this->Workspace);
+      *this->Topology, this->Gradient, s.Lengths, s.Normals, t, this->Options, frame.Positions, &workspace);
   }
   frame.Statistics.emplace_back("RefinementEnergy", report.FinalEnergy());
   frame.Statistics.emplace_back("RejectedAcceleratedSteps", report.RejectedSteps);

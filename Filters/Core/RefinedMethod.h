@@ -24,7 +24,6 @@ public:
   RefinedMethod(const RefinementOptions& options, DualTree::ArcWeights weights)
     : Options(options)
     , Weights(weights)
-    , Workspace(options)
   {
   }
   void Setup(const PosePair& poses, const ProgressCallback& progress) override;
@@ -45,7 +44,6 @@ private:
   TreePlacementPlan Placement;
   std::unique_ptr<LeastSquaresStitching> Stitching;
   TriangleSoup Soup;
-  RefinementWorkspace Workspace;
 };
 }
 

@@ -60,5 +60,22 @@ morph.NormalWeight = 0.1
 morph.UpdatePipeline(0.5)
 expect(morph.GetDataInformation().GetNumberOfPoints() == 8431, "Refined method runs with its settings")
 
+
+def energy_at(t):
+    morph.UpdatePipeline(t)
+    return servermanager.Fetch(morph).GetFieldData().GetArray("RefinementEnergy").GetValue(0)
+
+
+# The middle-frame start reaches the filter: from the middle frame refined
+# with 12 iterations, 4 a frame end at a lower energy than 4 from the
+# deformation gradient's frame.
+morph.NormalWeight = 0.0
+morph.RefinementIterations = 4
+from_gradient = energy_at(0.4)
+morph.MiddleFrameIterations = 12
+from_middle = energy_at(0.4)
+expect(from_middle < 0.5 * from_gradient,
+       "4 iterations from the middle frame: energy %g, from the gradient's frame %g" % (from_middle, from_gradient))
+
 print("TestPluginTime: %s" % ("all checks passed" if not failures else "%d check(s) failed" % len(failures)))
 sys.exit(1 if failures else 0)
