@@ -11,8 +11,7 @@
 // iterations without acceleration), RefinedPlain30 and RefinedPlain100 (30
 // and 100 of them), Refined:N:H:M (N iterations a frame, Anderson history H,
 // M iterations of the middle frame) or Refined:N:H:M:W (with normal weight W)
-// (default: Linear, LeastSquares,
-// DeformationGradient, Refined).
+// (default: Linear, LeastSquares, DeformationGradient, Refined).
 #include "Continuity.h"
 #include "PlyMesh.h"
 

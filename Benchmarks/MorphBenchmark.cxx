@@ -259,7 +259,8 @@ int main(int argc, char* argv[])
   const std::string label = method == "Refined"
     ? method + "-N" + std::to_string(morph->GetRefinementIterations()) +
       (morph->GetAccelerationHistory() > 0 ? "-AA" + std::to_string(morph->GetAccelerationHistory()) : "") +
-      (normalWeight > 0 ? "-pull" : "") + (middle > 0 ? "-M" + std::to_string(middle) : "")
+      (normalWeight > 0 ? "-pull" : "") +
+      (morph->GetMiddleFrameIterations() > 0 ? "-M" + std::to_string(morph->GetMiddleFrameIterations()) : "")
     : method;
   if (timingOnly)
   {
@@ -354,7 +355,7 @@ int main(int argc, char* argv[])
     out << mesh << "," << method << ","
         << (method == "Refined" ? morph->GetRefinementIterations() : 0) << ","
         << (method == "Refined" ? morph->GetAccelerationHistory() : 0) << ","
-        << (method == "Refined" ? normalWeight : 0.0) << "," << (method == "Refined" ? middle : 0) << ","
+        << (method == "Refined" ? normalWeight : 0.0) << "," << (method == "Refined" ? morph->GetMiddleFrameIterations() : 0) << ","
         << triangles << "," << backend << ","
         << solverUsed << ","
         << normalsPass << "," << setup << "," << frame << "," << peak << "," << q << "," << endpoint;

@@ -60,7 +60,7 @@ NRIC = {"horse": (0.0036, 12.0), "elephant": (0.0012, 234.0), "hand": (0.0020, 1
 # The best setting must be this many times faster than NRIC (30 on the cactus).
 NRIC_SPEEDUP = {"horse": 100, "elephant": 100, "hand": 100, "cactus": 30}
 BEST_ITERATIONS = 30
-QUICK_SWEEP = [(1, 0, 0.0), (30, 0, 0.0), (5, 5, 0.0), (10, 5, 0.1)]
+QUICK_SWEEP = [(1, 0, 0.0), (30, 0, 0.0), (5, 5, 0.0), (10, 5, 0.1), (3, 5, 0.0, 6)]
 # Real pairs (source, target) under the shared data folder.
 REAL = [
     ("hand", "hand/hand-0.ply", "hand/hand-20.ply"),
@@ -355,8 +355,8 @@ def plain_normal_at(rows, mesh, error):
 
 def middle_frame_section(rows, real):
     """The middle-frame start (opt-in) against the default, per pair and t."""
-    variants = sorted({(int(r["iterations"]), int(r["middle_iterations"])) for r in rows
-                       if r["method"] == "Refined" and r["middle_iterations"]})
+    variants = sorted({(int(r["iterations"]), int(r["acceleration"]), r["normal_weight"], int(r["middle_iterations"]))
+                       for r in rows if r["method"] == "Refined" and r["middle_iterations"]})
     if not variants:
         return []
     lines = ["", "## The middle-frame start (opt-in): accuracy for continuity", "",
@@ -367,7 +367,8 @@ def middle_frame_section(rows, real):
              "against the default (N = %d, no middle frame):" % DEFAULT_ITERATIONS, "",
              "| mesh | variant | RMS t = 0.25 / 0.5 / 0.75 | Q/Q* | set-up (ms) | frame (ms) |", "|---|---|---|---|---|---|"]
     for m in real:
-        for r in [find(rows, m, "Refined")] + [find(rows, m, "Refined", iterations=n, middle=k) for n, k in variants]:
+        for r in [find(rows, m, "Refined")] + [find(rows, m, "Refined", iterations=n, acceleration=h, normal_weight=w,
+                                                    middle=k) for n, h, w, k in variants]:
             if r:
                 lines.append("| %s | %s | %s / %s / %s | %s | %s | %s |" % (
                     m, variant_label(r), fmt(r["rms_length@0.25"]), fmt(r["rms_length@0.5"]), fmt(r["rms_length@0.75"]),
@@ -376,9 +377,9 @@ def middle_frame_section(rows, real):
               "gradient's frame is furthest from isometric), so Q/Q* is lower at the same error at t = 0.5; and a",
               "frame costs less than half the default's. But the more isometric a frame, the less continuous the",
               "morph is in the poses (the continuity section): it follows the noise of the interpolated lengths",
-              "further, where the surface is nearly flat. The refinement's own convergence shows the same: on the",
-              "elephant at k = 0.01 the plain iteration's ratio grows from 0.58 at N = 30 to 0.65 at N = 100 and",
-              "1.44 at N = 300 (`MeasureContinuity elephant ... Refined:300:0:0`). No setting measured met both the",
+              "further, where the surface is nearly flat. The refinement's own convergence shows the same (the",
+              "plain iteration's rows in the continuity section, and `MeasureContinuity MESH SOURCE TARGET",
+              "Refined:300:0:0` for 300 of them). No setting measured met both the",
               "accuracy target (the default's error at most plain N = 30's) and the continuity targets on the",
               "camel: N = 3 from a middle frame of 8 keeps the camel's largest move at k = 0.01 under 0.2 and the",
               "horse's Q/Q* under 1.015, but its error at t = 0.5 exceeds plain N = 30's on the horse and the camel.",
@@ -396,7 +397,8 @@ def convergence_section(rows, real):
              "| mesh | N | plain RMS | plain frame (ms) | AA5 RMS | AA5 frame (ms) |", "|---|---|---|---|---|---|"]
     for m in real:
         counts = sorted({int(r["iterations"]) for r in rows if r["mesh"] == m and r["method"] == "Refined"
-                         and not r["normal_weight"] and r["acceleration"] in (0, DEFAULT_ACCELERATION)})
+                         and not r["normal_weight"] and not r["middle_iterations"]
+                         and r["acceleration"] in (0, DEFAULT_ACCELERATION)})
         for n in counts:
             p, a = plain_at(rows, m, n), find(rows, m, "Refined", iterations=n)
             if not p and not a:
@@ -408,7 +410,8 @@ def convergence_section(rows, real):
             lines.append("| %s | NRIC | %s | %s | | |" % (m, fmt(NRIC[m][0]), fmt(1000 * NRIC[m][1])))
     # What the other histories give at the default iterations.
     histories = sorted({int(r["acceleration"]) for r in rows if r["method"] == "Refined"
-                        and r["iterations"] == DEFAULT_ITERATIONS and not r["normal_weight"]})
+                        and r["iterations"] == DEFAULT_ITERATIONS and not r["normal_weight"]
+                        and not r["middle_iterations"]})
     if len(histories) > 1:
         lines += ["", "Anderson history at N = %d (RMS error; frame in ms):" % DEFAULT_ITERATIONS, "",
                   "| mesh | " + " | ".join("history %d" % h for h in histories) + " |",
@@ -599,7 +602,8 @@ def draw_plots(rows, meshes, real, report_dir):
         pts = sorted((r["triangles"], r["frame_s"]) for r in rows
                      if r["method"] == meth and r["solver"] != "ldlt" and
                      (meth != "Refined" or (r["iterations"] == DEFAULT_ITERATIONS and not r["normal_weight"]
-                                            and r["acceleration"] == DEFAULT_ACCELERATION)))
+                                            and r["acceleration"] == DEFAULT_ACCELERATION
+                                            and not r["middle_iterations"])))
         if pts:
             ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-", label=meth)
     pts = sorted({(r["triangles"], r["normals_s"]) for r in rows if r["method"] == "Linear"})

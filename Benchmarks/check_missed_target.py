@@ -55,7 +55,8 @@ def main(results, work):
     hits = 0
     for r in rows:
         if r["mesh"] == MESH and r["method"] == "Refined" and int(r["iterations"]) == DEFAULT_ITERATIONS \
-                and int(r.get("acceleration", 0)) == DEFAULT_ACCELERATION and float(r["normal_weight"]) == 0.0:
+                and int(r.get("acceleration", 0)) == DEFAULT_ACCELERATION and float(r["normal_weight"]) == 0.0 \
+                and int(r.get("middle_iterations", 0)) == 0:
             r["frame_s"] = repr(10 * float(r["frame_s"]))
             hits += 1
     if hits != 1:

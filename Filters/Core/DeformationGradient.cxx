@@ -307,6 +307,10 @@ void DeformationGradientMorph::FrameEdges(const MeshTopology& topo, double t, Po
 void DeformationGradientMorph::AddTurnedOffsets(
   double t, double from, double weight, const Points& offsets, Points& edges) const
 {
+  if (weight == 0.0)
+  {
+    return;
+  }
   const int m = static_cast<int>(offsets.cols() / 3);
   ForEachBlock(m, 0, [&](int begin, int end) {
     for (int g = begin; g < end; ++g)

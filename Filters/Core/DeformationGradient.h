@@ -47,8 +47,8 @@ public:
   /// S(t) into x. On entry x holds the linear blend (1 - t) S0 + t S1 (the
   /// caller has it already; the pinned points start there).
   void Evaluate(const MeshTopology& topo, double t, Points& x) const;
-  /// The same with the frame's triangles in `edges` (storage kept from one
-  /// frame to the next: at a million triangles, 100 MB).
+  /// The same with the frame's triangles in `edges` (storage the caller
+  /// shares with what follows, such as the refinement's iterations).
   void Evaluate(const MeshTopology& topo, double t, Points& x, Points& edges) const;
 
   /// The frame's triangles before they are stitched, into `edges`: column

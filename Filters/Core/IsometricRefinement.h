@@ -29,10 +29,10 @@ struct RefinementOptions
   int Iterations = 10;
   /// Iterations of the middle frame at set-up, for frames to start from it
   /// (MiddleFrameStart); 0: frames start from the deformation gradient's
-  /// frame. 12 with 4 a frame: about two thirds of the default's error, at
-  /// less than the default's cost a frame, but less continuous in the poses
-  /// (a more isometric frame follows the noise of the lengths further; the
-  /// benchmark report).
+  /// frame. 12 with 4 a frame: more accurate than the default at every t
+  /// measured, at less than half its time a frame, but less continuous in
+  /// the poses (a more isometric frame follows the noise of the lengths
+  /// further; the benchmark report).
   int MiddleIterations = 0;
   /// Past steps the Anderson acceleration combines (0: plain local/global
   /// iterations, as in the classic as-rigid-as-possible solver).

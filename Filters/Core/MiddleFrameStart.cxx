@@ -32,9 +32,12 @@ void MiddleFrameStart::Evaluate(
   const MeshTopology& topo, const DeformationGradientMorph& gradient, double t, Points& x, Points& edges) const
 {
   gradient.FrameEdges(topo, t, edges);
-  if (this->Offsets.cols() > 0)
+  // Past the poses (extrapolation) the parabola would push the frame away
+  // from the middle frame's shape, further the further out: none there.
+  const double weight = t > 0.0 && t < 1.0 ? 4.0 * t * (1.0 - t) : 0.0;
+  if (this->Offsets.cols() > 0 && weight > 0.0)
   {
-    gradient.AddTurnedOffsets(t, 0.5, 4.0 * t * (1.0 - t), this->Offsets, edges);
+    gradient.AddTurnedOffsets(t, 0.5, weight, this->Offsets, edges);
   }
   gradient.StitchFrame(topo, t, edges, x);
 }

@@ -4,8 +4,8 @@
 // (t = 1/2) is refined with many iterations, and what each of its triangles
 // differs by from the gradient's frame is kept per half-edge. A frame at t
 // adds those offsets, turned on with the triangle's rotation from 1/2 to t
-// and weighted 4 t (1 - t) (all at t = 1/2, none at the poses), then stitches
-// once. The smooth error that local/global iterations remove slowly is then
+// and weighted 4 t (1 - t) (all at t = 1/2, none at the poses or past them),
+// then stitches once. The smooth error that local/global iterations remove slowly is then
 // mostly gone before the first one, so a few iterations per frame reach
 // what many reach from the gradient's frame alone. The offsets depend only
 // on the poses, and are as continuous in them as the middle frame's
@@ -32,7 +32,8 @@ public:
 
 private:
   /// Per half-edge (column 3g + k): the middle frame's edge k of triangle g
-  /// minus the gradient's frame's at t = 1/2. Empty: no offsets.
+  /// minus the gradient's frame's at t = 1/2 (72 bytes per triangle, as long
+  /// as the set-up). Empty: no offsets.
   Points Offsets;
 };
 }

@@ -25,12 +25,15 @@ void RefinedMethod::Setup(const PosePair& poses, const ProgressCallback& progres
     topo, poses.Source, poses.Target, this->Options.PoissonWeighting, DeformationGradientMorph::PoolingWeight);
   ReportProgress(progress, 0.6);
   this->Middle = MiddleFrameStart();
-  if (!this->FromShapeSpace)
+  // Where the shape space is exact (a tree) frames start there instead.
+  if (!this->FromShapeSpace && this->Options.MiddleIterations > 0)
   {
-    const ShapeSpacePoint& s = this->Encoded.At(0.5);
+    const ShapeSpacePoint& s =
+      this->Options.NormalWeight > 0.0 ? this->Encoded.At(0.5) : this->Encoded.LengthsAt(0.5);
     RefinementWorkspace workspace(this->Options);
     this->Middle.Setup(topo, this->Gradient, s.Lengths, s.Normals, 0.5 * (poses.Source + poses.Target),
       this->Options, workspace);
+    ReportProgress(progress, 1.0);
   }
 }
 

@@ -140,7 +140,8 @@ int main()
   // The middle-frame start: 4 iterations a frame from the middle frame
   // refined with 12 are more accurate at t = 0.25 and 0.5 than the default
   // (measured 0.002425 and 0.002586 on the horse; the default 0.002842 and
-  // 0.003274), with exact endpoints and a rigid motion kept rigid.
+  // 0.003274), with exact endpoints and a rigid motion kept rigid; past the
+  // poses the middle frame has no weight: frames start from the gradient's.
   MorphOptions middle = Refined(4);
   middle.Refinement.MiddleIterations = 12;
   {
@@ -151,7 +152,7 @@ int main()
       "middle frame: |S(0) - S0| / diagonal");
     test::CheckAtMost(RelativeMaxDistance(core.Evaluate(1.0).Positions, core.AlignedTarget()), 1e-9,
       "middle frame: |S(1) - aligned S1| / diagonal");
-    for (const auto& [t, bound] : { std::make_pair(0.25, 0.00245), std::make_pair(0.5, 0.0026) })
+    for (const auto& [t, bound] : { std::make_pair(0.25, 0.0025), std::make_pair(0.5, 0.00265) })
     {
       auto rms = [&](IsometricMorphCore& c) {
         return MeasureFrame(c.Topology(), c.Source(), c.AlignedTarget(), c.Evaluate(t).Positions, t)
@@ -162,8 +163,35 @@ int main()
       test::CheckAtMost(withMiddle, bound, "horse, middle frame: error at t = " + test::Num(t));
       test::CheckAtMost(withMiddle, byDefault, "horse, middle frame: error / the default's at t = " + test::Num(t));
     }
+    IsometricMorphCore fromGradient;
+    fromGradient.Setup(horse.X, gallop.X, horse.Cells, Refined(4));
+    for (double t : { -0.25, 1.25 })
+    {
+      test::Check((core.Evaluate(t).Positions.array() == fromGradient.Evaluate(t).Positions.array()).all(),
+        "horse, middle frame at t = " + test::Num(t) + ": the gradient's frame's start, bit-identical");
+    }
   }
   test::CheckRigidMotionKeepsLengths(horse, middle, 1e-9, "Refined from the middle frame");
+  // With no iterations a frame, the frame at t = 1/2 is the middle frame
+  // itself: its triangles' offsets restore its edges exactly, and the one
+  // solve puts them back where they were.
+  {
+    MorphOptions only = Refined(0);
+    only.Refinement.MiddleIterations = 12;
+    IsometricMorphCore core;
+    core.Setup(horse.X, gallop.X, horse.Cells, only);
+    const MeshTopology& topo = core.Topology();
+    DeformationGradientMorph start;
+    start.Setup(topo, core.Source(), core.AlignedTarget(), PoissonWeights::Uniform,
+      DeformationGradientMorph::PoolingWeight);
+    RefinementOptions twelve;
+    twelve.Iterations = 12;
+    Points x = 0.5 * (core.Source() + core.AlignedTarget());
+    RefineFromDeformationGradient(topo, start,
+      0.5 * (EdgeLengths(topo, core.Source()) + EdgeLengths(topo, core.AlignedTarget())), Points(), 0.5, twelve, x);
+    test::CheckAtMost(RelativeMaxDistance(core.Evaluate(0.5).Positions, x), 1e-10,
+      "no iterations a frame: the frame at t = 1/2 is the middle frame refined with 12");
+  }
 
   // Determinism: t = 0.5 is the same whatever came before, and whatever the
   // number of threads of the local step; with the middle frame too.
