@@ -2,6 +2,7 @@
 #include "DeformationGradient.h"
 
 #include "ParallelBlocks.h"
+#include "PoseGeometry.h"
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
@@ -63,15 +64,7 @@ void DeformationGradientMorph::Setup(const MeshTopology& topo, const Points& x0,
   }
   // Per half-edge the edge in S0 and S times it (S = I for a degenerate
   // triangle); per triangle its rotation vector, unwrapped below.
-  this->Edge0.resize(3, 3 * m);
-  for (int g = 0; g < m; ++g)
-  {
-    const Triangle& c = topo.Cells[g];
-    for (int k = 0; k < 3; ++k)
-    {
-      this->Edge0.col(3 * g + k) = x0.col(c[(k + 1) % 3]) - x0.col(c[k]);
-    }
-  }
+  this->Edge0 = HalfEdgeVectors(topo, x0);
   this->StretchedEdge0 = this->Edge0;
   std::vector<Eigen::Matrix3d> gradient(m, Eigen::Matrix3d::Identity());
   Eigen::VectorXd area = Eigen::VectorXd::Zero(m); // in S0; 0 for a degenerate triangle

@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <memory>
 #include <utility>
 #include <vector>
 
@@ -123,21 +122,15 @@ double LocalStepAt(const MeshTopology& topo, const Eigen::VectorXd& lengths, con
 template <typename Place>
 RefinementReport Refine(const MeshTopology& topo, const DeformationGradientMorph& start,
   const Eigen::VectorXd& lengths, const Points& normals, const RefinementOptions& options, Points& x,
-  RefinementWorkspace* workspace, Place&& place)
+  RefinementWorkspace& workspace, Place&& place)
 {
   const int m = static_cast<int>(topo.Cells.size());
   RefinementReport report;
-  std::unique_ptr<RefinementWorkspace> own;
-  if (!workspace)
-  {
-    own = std::make_unique<RefinementWorkspace>(options);
-    workspace = own.get();
-  }
-  Points& edges = workspace->Edges;
-  Points& g = workspace->Image;
+  Points& edges = workspace.Edges;
+  Points& g = workspace.Image;
   edges.resize(3, 3 * m);
   const bool accelerate = options.AccelerationHistory > 0;
-  AndersonAcceleration& anderson = workspace->Acceleration;
+  AndersonAcceleration& anderson = workspace.Acceleration;
   anderson.Restart();
   bool accelerated = false; // whether x is a combination, not a plain image
   double accepted = std::numeric_limits<double>::infinity();
@@ -172,7 +165,8 @@ RefinementReport RefineTowardShapeSpace(const MeshTopology& topo, const Deformat
   const Eigen::VectorXd& lengths, const Points& normals, double t, const RefinementOptions& options,
   Points& x, RefinementWorkspace* workspace)
 {
-  return Refine(topo, start, lengths, normals, options, x, workspace,
+  RefinementWorkspace own(options); // empty until used
+  return Refine(topo, start, lengths, normals, options, x, workspace ? *workspace : own,
     [&](Points& y) { start.MoveCentroidsOntoLinearPath(t, y); });
 }
 
@@ -180,22 +174,18 @@ RefinementReport RefineFromDeformationGradient(const MeshTopology& topo, const D
   const Eigen::VectorXd& lengths, const Points& normals, double t, const RefinementOptions& options, Points& x,
   RefinementWorkspace* workspace)
 {
-  if (workspace)
-  {
-    start.Evaluate(topo, t, x, workspace->Edges);
-  }
-  else
-  {
-    start.Evaluate(topo, t, x);
-  }
-  return RefineTowardShapeSpace(topo, start, lengths, normals, t, options, x, workspace);
+  RefinementWorkspace own(options);
+  RefinementWorkspace& used = workspace ? *workspace : own;
+  start.Evaluate(topo, t, x, used.Edges);
+  return RefineTowardShapeSpace(topo, start, lengths, normals, t, options, x, &used);
 }
 
 RefinementReport RefineKeepingCentroids(const MeshTopology& topo, const DeformationGradientMorph& start,
   const Eigen::VectorXd& lengths, const RefinementOptions& options, Points& x, RefinementWorkspace* workspace)
 {
   const Points centroids = start.CentroidsOf(x);
-  return Refine(topo, start, lengths, Points(), options, x, workspace,
+  RefinementWorkspace own(options);
+  return Refine(topo, start, lengths, Points(), options, x, workspace ? *workspace : own,
     [&](Points& y) { start.MoveCentroidsTo(centroids, y); });
 }
 }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MiddleFrameStart.h"
 
+#include "PoseGeometry.h"
+
 namespace imorph
 {
 void MiddleFrameStart::Setup(const MeshTopology& topo, const DeformationGradientMorph& gradient,
@@ -16,16 +18,9 @@ void MiddleFrameStart::Setup(const MeshTopology& topo, const DeformationGradient
   middle.Iterations = options.MiddleIterations;
   Points x = blend;
   RefineFromDeformationGradient(topo, gradient, lengths, normals, 0.5, middle, x, &workspace);
-  const int m = static_cast<int>(topo.Cells.size());
-  gradient.FrameEdges(topo, 0.5, this->Offsets);
-  for (int g = 0; g < m; ++g)
-  {
-    const Triangle& c = topo.Cells[g];
-    for (int k = 0; k < 3; ++k)
-    {
-      this->Offsets.col(3 * g + k) = (x.col(c[(k + 1) % 3]) - x.col(c[k])) - this->Offsets.col(3 * g + k);
-    }
-  }
+  Points frame;
+  gradient.FrameEdges(topo, 0.5, frame);
+  this->Offsets = HalfEdgeVectors(topo, x) - frame;
 }
 
 void MiddleFrameStart::Evaluate(

@@ -9,6 +9,21 @@
 
 namespace imorph
 {
+Points HalfEdgeVectors(const MeshTopology& topo, const Points& x)
+{
+  const int m = static_cast<int>(topo.Cells.size());
+  Points edges(3, 3 * m);
+  for (int g = 0; g < m; ++g)
+  {
+    const Triangle& c = topo.Cells[g];
+    for (int k = 0; k < 3; ++k)
+    {
+      edges.col(3 * g + k) = x.col(c[(k + 1) % 3]) - x.col(c[k]);
+    }
+  }
+  return edges;
+}
+
 Points TriangleNormals(const MeshTopology& topo, const Points& x)
 {
   const int m = static_cast<int>(topo.Cells.size());

@@ -13,6 +13,10 @@ namespace imorph
 /// Unit normals of every triangle of a pose; a zero-area triangle gets a zero column.
 Points TriangleNormals(const MeshTopology& topo, const Points& x);
 
+/// Per half-edge (column 3g + k): edge k of triangle g, from its point k to
+/// its point k + 1, in x.
+Points HalfEdgeVectors(const MeshTopology& topo, const Points& x);
+
 /// Lengths of segments (point index pairs: edges, bones) in a pose.
 Eigen::VectorXd SegmentLengths(const std::vector<std::array<int, 2>>& segments, const Points& x);
 
