@@ -2,17 +2,20 @@
 // Continuity of each method in its poses (Metrics/Continuity.h): for one
 // pose pair, noise of k = 0.001, 0.01 and 0.05 mean edge lengths on the
 // target, the worst ratio and largest point move over seeds 1 to 5, one line
-// per method and k:
+// per method and k, after the line of the method's accuracy without noise
+// (the RMS relative edge-length error at t = 0.5, what its continuity costs):
+//   accuracy <mesh> <method> rms_length <e>
 //   continuity <mesh> <method> <k> ratio <r> max_point_change <c> worst_seed <s>
 //
 //   MeasureContinuity MESH SOURCE.ply TARGET.ply [METHOD...]
-// METHOD: Linear, LeastSquares, LeastSquaresUniformTree (the tree from the
-// connectivity alone), Paper, DeformationGradient, Refined, RefinedPlain (its
+// METHOD: Linear, LeastSquares, LeastSquaresStableTree (the stable forest
+// from the connectivity alone), Paper, DeformationGradient, Refined, RefinedPlain (its
 // iterations without acceleration), RefinedPlain30 and RefinedPlain100 (30
 // and 100 of them), Refined:N:H:M (N iterations a frame, Anderson history H,
 // M iterations of the middle frame) or Refined:N:H:M:W (with normal weight W)
 // (default: Linear, LeastSquares, DeformationGradient, Refined).
 #include "Continuity.h"
+#include "MorphMetrics.h"
 #include "PlyMesh.h"
 
 #include <cstdio>
@@ -31,10 +34,10 @@ bool OptionsOf(const std::string& name, MorphOptions& o)
     o.MorphMethod = Method::Linear;
   else if (name == "LeastSquares")
     o.MorphMethod = Method::ShapeSpace;
-  else if (name == "LeastSquaresUniformTree")
+  else if (name == "LeastSquaresStableTree")
   {
     o.MorphMethod = Method::ShapeSpace;
-    o.ArcWeighting = DualTree::ArcWeights::Uniform;
+    o.ArcWeighting = DualTree::ArcWeights::Stable;
   }
   else if (name == "Paper")
   {
@@ -90,6 +93,13 @@ int main(int argc, char* argv[])
       {
         std::cerr << "unknown method " << method << "\n";
         return 2;
+      }
+      {
+        IsometricMorphCore core;
+        core.Setup(a.X, b.X, a.Cells, options);
+        const FrameMetrics f =
+          MeasureFrame(core.Topology(), core.Source(), core.AlignedTarget(), core.Evaluate(0.5).Positions, 0.5);
+        std::printf("accuracy %s %s rms_length %.4g\n", argv[1], method.c_str(), f.RelativeRmsLengthError);
       }
       for (double k : { 0.001, 0.01, 0.05 })
       {

@@ -18,8 +18,8 @@ METHODS = [("Refined", "Refined (default)"), ("RefinedPlain", "Refined, its iter
            ("Refined:4:5:12", "Refined, 4 iterations from the middle frame (12)"),
            ("DeformationGradient", "DeformationGradient"),
            ("LeastSquares", "ShapeSpace, the paper's tree"),
-           ("LeastSquaresUniformTree", "ShapeSpace, the stable tree"), ("Linear", "Linear")]
-FIELDS = ["mesh", "method", "k", "ratio", "max_point_change", "worst_seed"]
+           ("LeastSquaresStableTree", "ShapeSpace, the stable tree"), ("Linear", "Linear")]
+FIELDS = ["mesh", "method", "k", "ratio", "max_point_change", "worst_seed", "rms_length"]
 # Targets: the default and DeformationGradient at every k; the stable tree at the smallest.
 BOUND = 0.8
 MOVE_BOUND = 0.2
@@ -37,10 +37,13 @@ def measure(build, out_csv, pairs, run):
         for mesh, source, target in pairs:
             out = run([os.path.join(build, "bin", "MeasureContinuity"), mesh, source, target] +
                       [m for m, _ in METHODS], stdout=subprocess.PIPE, text=True).stdout
+            accuracy = {}
             for line in out.splitlines():
                 p = line.split()
+                if p and p[0] == "accuracy":
+                    accuracy[p[2]] = p[4]
                 if p and p[0] == "continuity":
-                    w.writerow([p[1], p[2], p[3], p[5], p[7], p[9]])
+                    w.writerow([p[1], p[2], p[3], p[5], p[7], p[9], accuracy.get(p[2], "")])
             f.flush()
 
 
@@ -59,13 +62,15 @@ def section(rows):
              "Gaussian noise on the target (independent per coordinate, sigma = k mean edge lengths), the morph",
              "at t = 0.5 in place, the worst of seeds 1 to 5 (`MeasureContinuity`, `Metrics/Continuity.h`): RMS",
              "change of the output points over the RMS of the noise, and in brackets the largest move of one",
-             "point in mean edge lengths. The linear blend gives 0.5; a jump shows as a large ratio and move.", "",
-             "| mesh | method | " + " | ".join("k = %g" % k for k in ks) + " |",
-             "|---|---|" + "---|" * len(ks)]
+             "point in mean edge lengths. The linear blend gives 0.5; a jump shows as a large ratio and move.",
+             "Beside it, what the method gives without noise: its RMS relative edge-length error at t = 0.5.", "",
+             "| mesh | method | RMS edge error | " + " | ".join("k = %g" % k for k in ks) + " |",
+             "|---|---|---|" + "---|" * len(ks)]
     targets = []
     for mesh in meshes:
         for method, label in METHODS:
-            cells = []
+            first = at.get((mesh, method, ks[0]))
+            cells = ["%.3g" % float(first["rms_length"]) if first and first.get("rms_length") else "-"]
             for k in ks:
                 r = at.get((mesh, method, k))
                 cells.append("%.3g (%.3g)" % (r["ratio"], r["max_point_change"]) if r else "-")
@@ -74,13 +79,23 @@ def section(rows):
                     if k == 0.01:
                         targets.append(("%s %s largest point move at k = 0.01" % (mesh, label),
                                         r["max_point_change"], MOVE_BOUND))
-                if r and method == "LeastSquaresUniformTree" and k == ks[0]:
+                if r and method == "LeastSquaresStableTree" and k == ks[0]:
                     targets.append(("%s %s continuity ratio at k = %g" % (mesh, label, k), r["ratio"], TREE_BOUND))
             lines.append("| %s | %s | %s |" % (mesh, label, " | ".join(cells)))
     lines += ["", "The paper's tree is the minimum spanning tree of the dual graph weighted by the dihedral-angle",
               "change between the poses: noise reorders nearly equal weights, so another tree, and with it another",
-              "reconstruction, is chosen. The stable tree (`ArcWeights` Uniform) depends on the connectivity alone;",
-              "what is left is the tree's lever: an error near the root moves everything beyond it.",
+              "reconstruction, is chosen. The stable tree (`ArcWeights` Stable) depends on the connectivity alone.",
+              "One tree of the whole mesh from its centre is not enough (0.53 to 10.5 at k = 0.001, measured while",
+              "choosing): the tree placement carries the interpolated data's inconsistency down every path, and the",
+              "move under noise grows with the depth in the tree (on the camel, 3.5 times the noise near the root,",
+              "19 times 150 levels down). Cut into patches of one level, every triangle is placed from its own",
+              "longest edge and its normal and the least-squares stitching joins them; deeper patches carry one",
+              "triangle's turn into the next, and where a normal's SLERP runs nearly along the edge carried in, the",
+              "next triangle flips (at k = 0.001 on the unseen hand 0 -> 10, patches of 1, 2 and 3 levels give 3.7,",
+              "7.7 and 13.7, on the unseen elephant 1 -> 2 1.8, 4.5 and 6.1). That flip is left at one level too, where",
+              "a triangle turns by most of a half turn and its edge's SLERP meets its normal's: it is the 3.7. Turning",
+              "the root edge with the normal and then about it fails where that twist nears a half turn (12.6 there).",
+              "A triangulated polygon keeps its one tree, and stays exact.",
               "",
               "The deformation gradient turns each triangle by the rotation of its own gradient pooled with its",
               "neighbours' (weighted by area, `DeformationGradientMorph::PoolingWeight`): a sliver's own gradient",

@@ -22,6 +22,7 @@ set(ISOMETRICMORPH_CORE_TESTS
   TestRigidMotion
   TestSkeletonSynthetic
   TestSlerp
+  TestStableForest
   TestTreePlacement)
 
 # Testing/Core/<test>.cxx as the test <prefix>.<test>, on the core and the metrics.

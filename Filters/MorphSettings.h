@@ -29,13 +29,13 @@ static_assert(vtkIsometricMorph::UNIFORM_WEIGHTS == static_cast<int>(imorph::Poi
     vtkIsometricMorph::COTANGENT_WEIGHTS == static_cast<int>(imorph::PoissonWeights::Cotangent),
   "StitchingWeightType and imorph::PoissonWeights differ");
 static_assert(vtkIsometricMorph::DIHEDRAL_CHANGE == static_cast<int>(imorph::DualTree::ArcWeights::DihedralChange) &&
-    vtkIsometricMorph::UNIFORM == static_cast<int>(imorph::DualTree::ArcWeights::Uniform),
+    vtkIsometricMorph::STABLE == static_cast<int>(imorph::DualTree::ArcWeights::Stable),
   "ArcWeightType and imorph::DualTree::ArcWeights differ");
 
 inline const char* const MethodNames[] = { "ShapeSpace", "Linear", "DeformationGradient", "Refined" };
 inline const char* const ReconstructionNames[] = { "LeastSquares", "Paper" };
 inline const char* const StitchingWeightNames[] = { "Uniform", "Area", "Cotangent" };
-inline const char* const ArcWeightNames[] = { "DihedralChange", "Uniform" };
+inline const char* const ArcWeightNames[] = { "DihedralChange", "Stable" };
 inline const char* const PrecisionNames[] = { "Single", "Double", "Default" };
 
 /// The morph's settings as the core takes them; the filters' setting

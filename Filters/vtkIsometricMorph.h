@@ -25,9 +25,10 @@
  *   (a root point, a root edge direction, every edge length and every
  *   triangle normal), interpolated there (lengths linearly, directions by
  *   SLERP), and a mesh is rebuilt along the minimum spanning tree of the
- *   dual graph weighted by the change of dihedral angle (ArcWeights), by
- *   least-squares stitching of every triangle's placement or by the paper's
- *   candidate averaging (Reconstruction).
+ *   dual graph weighted by the change of dihedral angle, by least-squares
+ *   stitching of every triangle's placement or by the paper's candidate
+ *   averaging (Reconstruction). That tree jumps with noise on a pose;
+ *   ArcWeights STABLE takes it from the connectivity alone instead.
  * - DEFORMATION_GRADIENT: Xu et al. 2005, each triangle's rotation
  *   interpolated from the identity and its stretch linearly, the points by
  *   one Poisson solve (StitchingWeights); each rotation is that of the
@@ -161,11 +162,11 @@ public:
     PAPER = 1          ///< the paper's candidate rule and averaging
   };
 
-  /// How the dual graph's arcs are weighted for the spanning tree.
+  /// Which spanning forest of the dual graph the shape space rebuilds along.
   enum ArcWeightType
   {
-    DIHEDRAL_CHANGE = 0, ///< |change of signed dihedral angle| (the paper)
-    UNIFORM = 1          ///< all arcs alike (for comparison)
+    DIHEDRAL_CHANGE = 0, ///< the minimum spanning tree by dihedral-angle change (the paper)
+    STABLE = 1           ///< breadth-first patches from the connectivity alone (continuous)
   };
 
   /**
@@ -319,7 +320,7 @@ public:
   /**
    * Weighting of dual-graph arcs for the spanning tree. Default DIHEDRAL_CHANGE.
    */
-  vtkSetClampMacro(ArcWeights, int, DIHEDRAL_CHANGE, UNIFORM);
+  vtkSetClampMacro(ArcWeights, int, DIHEDRAL_CHANGE, STABLE);
   vtkGetMacro(ArcWeights, int);
   ///@}
 

@@ -159,7 +159,7 @@ public:
   vtkGetMacro(StitchingWeights, int);
   vtkSetClampMacro(Reconstruction, int, vtkIsometricMorph::LEAST_SQUARES, vtkIsometricMorph::PAPER);
   vtkGetMacro(Reconstruction, int);
-  vtkSetClampMacro(ArcWeights, int, vtkIsometricMorph::DIHEDRAL_CHANGE, vtkIsometricMorph::UNIFORM);
+  vtkSetClampMacro(ArcWeights, int, vtkIsometricMorph::DIHEDRAL_CHANGE, vtkIsometricMorph::STABLE);
   vtkGetMacro(ArcWeights, int);
   vtkSetClampMacro(CandidateBudget, vtkIdType, 1024, VTK_ID_MAX);
   vtkGetMacro(CandidateBudget, vtkIdType);

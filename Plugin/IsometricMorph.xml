@@ -154,13 +154,19 @@
                          panel_visibility="advanced">
         <EnumerationDomain name="enum">
           <Entry value="0" text="DihedralChange"/>
-          <Entry value="1" text="Uniform"/>
+          <Entry value="1" text="Stable"/>
         </EnumerationDomain>
         <Documentation>
-          ShapeSpace (and Refined on triangulated polygons) only. Weights of
-          the dual-graph arcs for the spanning tree: the change of
-          dihedral angle between the poses (the paper; the tree follows the
-          rigid parts) or uniform (for comparison only).
+          ShapeSpace (and Refined on triangulated polygons) only. The
+          spanning tree of the dual graph the shape space is rebuilt along.
+          DihedralChange (the paper): the minimum spanning tree weighted by
+          the change of dihedral angle between the poses, which follows the
+          rigid parts; noise on a pose picks another tree, so the morph jumps.
+          Stable: from the connectivity alone, continuous in the poses; with
+          LeastSquares every triangle is placed from its own longest edge and
+          normal, then all are stitched (a triangulated polygon keeps one
+          tree, and stays exact); the Paper reconstruction takes one
+          breadth-first tree from the mesh's centre.
         </Documentation>
       </IntVectorProperty>
       <IdTypeVectorProperty name="CandidateBudget" command="SetCandidateBudget"

@@ -7,6 +7,7 @@ add_library(IsometricMorphCore OBJECT
   CandidateSet.cxx
   DeformationGradient.cxx
   DeformationGradientMethod.cxx
+  BreadthFirstPatches.cxx
   DualTree.cxx
   IsometricMorphCore.cxx
   IsometricRefinement.cxx

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "DualTree.h"
 
+#include "BreadthFirstPatches.h"
 #include "PoseGeometry.h"
 
 #include <boost/pending/disjoint_sets.hpp>
@@ -13,27 +14,25 @@
 
 namespace imorph
 {
-DualTree DualTree::Build(
-  const MeshTopology& topo, const Points& x0, const Points& x1, ArcWeights weights)
+namespace
+{
+// Kruskal's algorithm on the arcs sorted by weight (ties by arc index, so the
+// tree is deterministic), with the Boost Graph Library's disjoint sets.
+// Sorting once and streaming touches memory in order, where a priority queue
+// over every arc would not.
+std::vector<std::pair<int, int>> MinimumSpanningArcs(
+  const MeshTopology& topo, const Points& x0, const Points& x1)
 {
   const int m = static_cast<int>(topo.Cells.size());
   const size_t na = topo.Arcs.size();
-  std::vector<double> w(na, 1.0);
-  if (weights == ArcWeights::DihedralChange)
+  const Eigen::VectorXd a0 = SignedDihedralAngles(topo, x0);
+  const Eigen::VectorXd a1 = SignedDihedralAngles(topo, x1);
+  std::vector<double> w(na);
+  for (size_t a = 0; a < na; ++a)
   {
-    const Eigen::VectorXd a0 = SignedDihedralAngles(topo, x0);
-    const Eigen::VectorXd a1 = SignedDihedralAngles(topo, x1);
-    for (size_t a = 0; a < na; ++a)
-    {
-      // Wrap the change into (-pi, pi]: a change of 350 degrees is -10.
-      w[a] = std::abs(std::remainder(a1[a] - a0[a], 2.0 * M_PI));
-    }
+    // Wrap the change into (-pi, pi]: a change of 350 degrees is -10.
+    w[a] = std::abs(std::remainder(a1[a] - a0[a], 2.0 * M_PI));
   }
-
-  // Kruskal's algorithm on the arcs sorted by weight (ties by arc index, so
-  // the tree is deterministic), with the Boost Graph Library's disjoint sets.
-  // Sorting once and streaming touches memory in order, where a priority
-  // queue over every arc would not.
   std::vector<int> byWeight(na);
   std::iota(byWeight.begin(), byWeight.end(), 0);
   std::sort(byWeight.begin(), byWeight.end(),
@@ -50,6 +49,46 @@ DualTree DualTree::Build(
       components.link(rf, rg);
       treeArcs.emplace_back(std::min(f, g), std::max(f, g));
     }
+  }
+  return treeArcs;
+}
+
+// The local point of triangle g before its longest edge in x (edge k runs
+// from point k to point k + 1), the lowest on a tie.
+int LongestEdgeCorner(const MeshTopology& topo, const Points& x, int g)
+{
+  const Triangle& c = topo.Cells[g];
+  int best = 0;
+  double longest = -1.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    const double l = (x.col(c[(k + 1) % 3]) - x.col(c[k])).squaredNorm();
+    if (l > longest)
+    {
+      longest = l;
+      best = k;
+    }
+  }
+  return best;
+}
+}
+
+DualTree DualTree::Build(
+  const MeshTopology& topo, const Points& x0, const Points& x1, ArcWeights weights, int patchDepth)
+{
+  const int m = static_cast<int>(topo.Cells.size());
+  std::vector<std::pair<int, int>> treeArcs;
+  // Trees are rooted here first, then at the lowest-numbered triangle left.
+  std::vector<int> roots;
+  if (weights == ArcWeights::Stable)
+  {
+    PatchForest forest = BreadthFirstPatches(topo, patchDepth);
+    treeArcs = std::move(forest.Arcs);
+    roots = std::move(forest.Roots);
+  }
+  else
+  {
+    treeArcs = MinimumSpanningArcs(topo, x0, x1);
   }
 
   // Tree adjacency in CSR form, children in arc order so the traversal is
@@ -85,12 +124,17 @@ DualTree DualTree::Build(
   std::vector<int> stack;
   for (int root = 0; root < m; ++root)
   {
+    roots.push_back(root);
+  }
+  for (int root : roots)
+  {
     if (tree.Component[root] >= 0)
     {
       continue;
     }
     const int k = static_cast<int>(tree.Roots.size());
     tree.Roots.push_back(root);
+    tree.Corners.push_back(weights == ArcWeights::Stable ? LongestEdgeCorner(topo, x0, root) : 0);
     tree.Component[root] = k;
     stack.assign(1, root);
     while (!stack.empty())

@@ -8,6 +8,8 @@ namespace imorph
 void PaperMethod::Setup(const PosePair& poses, const ProgressCallback& progress)
 {
   this->Topology = poses.Topology;
+  // One tree per component even when stable: the candidates are places, and
+  // a patch root would pin its points to the linear blend.
   this->Encoded = EncodedPoses(*poses.Topology, poses.Source, poses.Target, this->Weights);
   ReportProgress(progress, 0.5);
   this->ThirdPoints = ThirdPointIndices(*poses.Topology, this->Encoded.Tree);

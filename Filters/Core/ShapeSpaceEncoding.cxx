@@ -28,8 +28,9 @@ ShapeSpacePoint Encode(
   for (int k = 0; k < nc; ++k)
   {
     const Triangle& r = topo.Cells[tree.RootTriangle(k)];
-    s.RootPositions.col(k) = x.col(r[0]);
-    const Vec3 d = x.col(r[1]) - x.col(r[0]);
+    const int a = r[tree.RootCorner(k)], b = r[(tree.RootCorner(k) + 1) % 3];
+    s.RootPositions.col(k) = x.col(a);
+    const Vec3 d = x.col(b) - x.col(a);
     // A zero-length root edge has no direction: any unit vector in the
     // triangle's plane keeps the encoding valid.
     s.RootDirections.col(k) = UnitOrPerpendicular(d, s.Normals.col(tree.RootTriangle(k)));
@@ -89,8 +90,9 @@ void ShapeSpaceSegment::Interpolate(double t, ShapeSpacePoint& s) const
   });
 }
 
-EncodedPoses::EncodedPoses(const MeshTopology& topo, const Points& x0, const Points& x1, DualTree::ArcWeights weights)
-  : Tree(DualTree::Build(topo, x0, x1, weights))
+EncodedPoses::EncodedPoses(
+  const MeshTopology& topo, const Points& x0, const Points& x1, DualTree::ArcWeights weights, int patchDepth)
+  : Tree(DualTree::Build(topo, x0, x1, weights, patchDepth))
   , Segment(topo, this->Tree, x0, x1)
 {
 }

@@ -62,7 +62,8 @@ struct EncodedPoses
   ShapeSpaceSegment Segment;
 
   EncodedPoses() = default;
-  EncodedPoses(const MeshTopology& topo, const Points& x0, const Points& x1, DualTree::ArcWeights weights);
+  EncodedPoses(const MeshTopology& topo, const Points& x0, const Points& x1, DualTree::ArcWeights weights,
+    int patchDepth = 0);
   /// s(t), valid until the next call.
   const ShapeSpacePoint& At(double t);
   /// Only s(t)'s lengths (the rest of the returned point is stale).

@@ -7,7 +7,9 @@ void ShapeSpaceMethod::Setup(const PosePair& poses, const ProgressCallback& prog
 {
   const MeshTopology& topo = *poses.Topology;
   this->Topology = &topo;
-  this->Encoded = EncodedPoses(topo, poses.Source, poses.Target, this->Weights);
+  // The stitching reads each copy's edges, not its place, so the stable
+  // forest's patches cost it nothing at their seams.
+  this->Encoded = EncodedPoses(topo, poses.Source, poses.Target, this->Weights, DualTree::StablePatchDepth);
   ReportProgress(progress, 0.5);
   this->Stitching = std::make_unique<LeastSquaresStitching>(topo, ChooseAnchors(topo, this->Encoded.Tree));
   this->Placement = TreePlacementPlan(topo, this->Encoded.Tree);

@@ -17,7 +17,7 @@ std::vector<bool> ChooseAnchors(const MeshTopology& topo, const DualTree& tree)
   // Roots in component order: the lowest-numbered component of a piece wins.
   for (int k = 0; k < tree.NumberOfComponents(); ++k)
   {
-    const int v = topo.Cells[tree.RootTriangle(k)][0];
+    const int v = topo.Cells[tree.RootTriangle(k)][tree.RootCorner(k)];
     if (!pieceAnchored[piece[v]])
     {
       pieceAnchored[piece[v]] = true;
@@ -43,6 +43,7 @@ std::vector<int> ThirdPointIndices(const MeshTopology& topo, const DualTree& tre
     const int f = tree.Parents()[g];
     if (f < 0)
     {
+      third[g] = (tree.RootCorner(tree.Components()[g]) + 2) % 3;
       continue;
     }
     for (int k = 0; k < 3; ++k)
@@ -147,7 +148,7 @@ TreePlacementPlan::TreePlacementPlan(const MeshTopology& topo, const DualTree& t
     {
       step.ParentA = -1 - tree.Components()[g];
       step.ParentB = -1;
-      step.RootEdge = te[0]; // a root's third point is 2: A = 0, B = 1
+      step.RootEdge = te[p.A]; // from the root corner A to B
     }
     else
     {

@@ -18,7 +18,9 @@
 //    elephant: a ratio of at most 0.8; DeformationGradient on every bundled
 //    pair: at most 0.6 (pooled rotations give at most 0.53, per-triangle
 //    ones up to 0.78); and for both no point moving more than 0.2 mean edge
-//    lengths at k = 0.01.
+//    lengths at k = 0.01. ShapeSpace along the stable tree on every bundled
+//    pair at k = 0.001: at most 0.7 (measured 0.50 to 0.56; the paper's tree
+//    gives 8 to 165, a breadth-first tree of the whole mesh 0.5 to 10).
 // 4. The measure for each method on every bundled pair, printed.
 #include "Continuity.h"
 #include "DeformationGradient.h"
@@ -169,11 +171,11 @@ int main()
     { "cactus", "cactus-0.ply", "cactus-18.ply", false },
     { "camel", "camel-01.ply", "camel-02.ply", false },
   };
-  MorphOptions uniformTree = With(Method::ShapeSpace);
-  uniformTree.ArcWeighting = DualTree::ArcWeights::Uniform;
+  MorphOptions stableTree = With(Method::ShapeSpace);
+  stableTree.ArcWeighting = DualTree::ArcWeights::Stable;
   const Variant variants[] = { { "Refined (default)", With(Method::Refined) },
     { "DeformationGradient", With(Method::DeformationGradient) }, { "LeastSquares", With(Method::ShapeSpace) },
-    { "LeastSquares, uniform tree", uniformTree }, { "Linear", With(Method::Linear) } };
+    { "LeastSquares, stable tree", stableTree }, { "Linear", With(Method::Linear) } };
   std::printf("\n| pair | method | k = 0.001 | k = 0.01 | k = 0.05 |\n|---|---|---|---|---|\n");
   for (const Pair& p : pairs)
   {
@@ -193,6 +195,10 @@ int main()
         {
           const double bound = v.Options.MorphMethod == Method::DeformationGradient ? 0.6 : 0.8;
           test::CheckAtMost(m.Ratio, bound, what + ": output change / noise");
+        }
+        if (k == 0.001 && v.Options.ArcWeighting == DualTree::ArcWeights::Stable)
+        {
+          test::CheckAtMost(m.Ratio, 0.7, what + ": output change / noise");
         }
         if (asserted && k == 0.01)
         {

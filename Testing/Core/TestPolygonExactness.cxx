@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Theorem 3.1 on the paper's Fig. 2 example (test::SineStrip). The dual
-// graph is a tree, so both reconstructions must give every edge exactly its
-// interpolated length and Q/Q* = 1, and extrapolated past the poses every
-// edge keeps its extrapolated length.
+// graph is a tree, so both reconstructions, along the paper's tree and the
+// stable one (which keeps an acyclic dual graph whole), must give every edge
+// exactly its interpolated length and Q/Q* = 1, and extrapolated past the
+// poses every edge keeps its extrapolated length.
 #include "SyntheticMeshes.h"
 #include "TestHelpers.h"
 
@@ -17,19 +18,21 @@ int main()
 
   // Both shape-space reconstructions, and the default refined morph (which
   // starts from the shape space where the dual graph is a tree).
-  for (int variant = 0; variant < 3; ++variant)
+  for (int variant = 0; variant < 6; ++variant)
   {
-    const Reconstruction r = variant == 1 ? Reconstruction::Paper : Reconstruction::LeastSquares;
+    const bool stable = variant >= 3;
+    const Reconstruction r = variant % 3 == 1 ? Reconstruction::Paper : Reconstruction::LeastSquares;
     for (bool align : { true, false })
     {
       MorphOptions options;
       options.MorphReconstruction = r;
-      options.MorphMethod = variant == 2 ? Method::Refined : Method::ShapeSpace;
+      options.MorphMethod = variant % 3 == 2 ? Method::Refined : Method::ShapeSpace;
+      options.ArcWeighting = stable ? DualTree::ArcWeights::Stable : DualTree::ArcWeights::DihedralChange;
       options.Align = align;
       IsometricMorphCore core;
       core.Setup(x0, x1, cells, options);
-      const std::string name = std::string(variant == 2 ? "Refined" : test::Name(r)) +
-        (align ? " aligned" : " unaligned");
+      const std::string name = std::string(variant % 3 == 2 ? "Refined" : test::Name(r)) +
+        (stable ? ", stable tree" : "") + (align ? " aligned" : " unaligned");
       test::Check(DualTree::Build(core.Topology(), core.Source(), core.AlignedTarget()).NumberOfComponents() == 1,
         name + ": the strip's dual graph is one tree");
       const Eigen::VectorXd l0 = EdgeLengths(core.Topology(), core.Source());

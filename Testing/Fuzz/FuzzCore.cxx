@@ -48,7 +48,7 @@ MorphOptions RandomOptions(std::mt19937& rng)
                                     : Method::ShapeSpace;
   options.MorphReconstruction = method == 4 ? Reconstruction::Paper : Reconstruction::LeastSquares;
   options.Align = fuzz::Uniform(rng, 0, 3) != 0;
-  options.ArcWeighting = fuzz::Uniform(rng, 0, 1) ? DualTree::ArcWeights::Uniform : DualTree::ArcWeights::DihedralChange;
+  options.ArcWeighting = fuzz::Uniform(rng, 0, 1) ? DualTree::ArcWeights::Stable : DualTree::ArcWeights::DihedralChange;
   const int weighting = fuzz::Uniform(rng, 0, 2);
   options.GradientWeighting = weighting == 0 ? PoissonWeights::Uniform
     : weighting == 1                 ? PoissonWeights::Area

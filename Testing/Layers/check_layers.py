@@ -31,11 +31,12 @@ FLOORS = [
         "SupernodalSolve": "back-substitution on CHOLMOD's factor",
         "TrianglePlacement": "one triangle from two points and lengths",
         "CandidateSet": "the paper's weighted candidates",
+        "BreadthFirstPatches": "the stable forest, from the connectivity alone",
     }),
     ("shared rooms", {
         "PoseGeometry": "normals, edge lengths, dihedral angles",
         "SparseLeastSquares": "the least-squares solver, on the topology alone",
-        "DualTree": "the dual graph's minimum spanning forest",
+        "DualTree": "the dual graph's spanning forest, the paper's or the stable one",
         "SkeletonShapeSpace": "the skeleton shape space",
     }),
     ("shape space and Poisson", {
@@ -71,7 +72,8 @@ METHODS = set(FLOORS[6][1])
 # Rooms that must not reach (through any chain of includes) the rooms named.
 MUST_NOT_REACH = {
     "SparseLeastSquares": {"PoseGeometry", "DualTree", "ShapeSpaceEncoding", "TreePlacement", "Slerp"},
-    "DeformationGradient": {"DualTree", "ShapeSpaceEncoding", "TreePlacement", "PaperReconstruction"},
+    "DeformationGradient": {"DualTree", "BreadthFirstPatches", "ShapeSpaceEncoding", "TreePlacement",
+                            "PaperReconstruction"},
 }
 
 

@@ -36,7 +36,7 @@ _NAMED = {
     "Reconstruction": {"LeastSquares": vtkIsometricMorph.LEAST_SQUARES, "Paper": vtkIsometricMorph.PAPER},
     "StitchingWeights": {"Uniform": vtkIsometricMorph.UNIFORM_WEIGHTS, "Area": vtkIsometricMorph.AREA_WEIGHTS,
                          "Cotangent": vtkIsometricMorph.COTANGENT_WEIGHTS},
-    "ArcWeights": {"DihedralChange": vtkIsometricMorph.DIHEDRAL_CHANGE, "Uniform": vtkIsometricMorph.UNIFORM},
+    "ArcWeights": {"DihedralChange": vtkIsometricMorph.DIHEDRAL_CHANGE, "Stable": vtkIsometricMorph.STABLE},
 }
 
 

@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The stable spanning forest (DualTree::ArcWeights::Stable): taken from the
+// connectivity alone, so a pose's noise cannot change it; every triangle of a
+// cyclic dual graph its own root at one level per patch, one breadth-first
+// tree from the centre at none; each root at its longest edge in the source;
+// and the stable shape-space morph still ends on both poses.
+#include "SyntheticMeshes.h"
+#include "TestHelpers.h"
+
+using namespace imorph;
+
+namespace
+{
+bool SameForest(const DualTree& a, const DualTree& b)
+{
+  if (a.NumberOfComponents() != b.NumberOfComponents() || a.Parents() != b.Parents() ||
+    a.DepthFirstOrder() != b.DepthFirstOrder())
+    return false;
+  for (int k = 0; k < a.NumberOfComponents(); ++k)
+  {
+    if (a.RootTriangle(k) != b.RootTriangle(k) || a.RootCorner(k) != b.RootCorner(k))
+      return false;
+  }
+  return true;
+}
+}
+
+int main()
+{
+  const test::PosePair tube = test::TwistedTube(1.0);
+  const MeshTopology topo = MeshTopology::Build(static_cast<int>(tube.Source.cols()), tube.Cells);
+  const int m = static_cast<int>(topo.Cells.size());
+  const auto stable = DualTree::ArcWeights::Stable;
+
+  // 1. Nothing of the target enters: another target, or noise on it, gives
+  //    the same forest, at every patch depth.
+  const test::PosePair other = test::TwistedTube(2.5);
+  Points noisy = tube.Target;
+  for (Eigen::Index i = 0; i < noisy.size(); ++i)
+  {
+    noisy.data()[i] += 1e-3 * std::sin(7.0 * static_cast<double>(i));
+  }
+  for (int depth : { 0, 1, 3 })
+  {
+    const DualTree t = DualTree::Build(topo, tube.Source, tube.Target, stable, depth);
+    const std::string at = "depth " + std::to_string(depth);
+    test::Check(SameForest(t, DualTree::Build(topo, tube.Source, other.Target, stable, depth)),
+      at + ": the same forest for another target");
+    test::Check(SameForest(t, DualTree::Build(topo, tube.Source, noisy, stable, depth)),
+      at + ": the same forest for a noisy target");
+  }
+  // The paper's tree does depend on the target (the case is not trivial).
+  test::Check(!SameForest(DualTree::Build(topo, tube.Source, tube.Target),
+                DualTree::Build(topo, tube.Source, other.Target)),
+    "the paper's tree changes with the target");
+
+  // 2. One level per patch on a tube (its dual graph has cycles): every
+  //    triangle is a root. No patches: one tree, spanning, from the centre.
+  const DualTree single = DualTree::Build(topo, tube.Source, tube.Target, stable, 1);
+  test::Check(single.NumberOfComponents() == m && single.NumberOfTreeArcs() == 0,
+    "depth 1: every triangle its own root (" + std::to_string(single.NumberOfComponents()) + " roots)");
+  const DualTree whole = DualTree::Build(topo, tube.Source, tube.Target, stable, 0);
+  test::Check(whole.NumberOfComponents() == 1 && whole.NumberOfTreeArcs() == m - 1, "depth 0: one spanning tree");
+  std::vector<int> depthOf(m, 0);
+  int deepest = 0;
+  for (int g : whole.DepthFirstOrder())
+  {
+    const int f = whole.Parents()[g];
+    depthOf[g] = f < 0 ? 0 : depthOf[f] + 1;
+    deepest = std::max(deepest, depthOf[g]);
+  }
+  // The tube is 40 rings of 48 triangles: a root at an end would be some 80
+  // levels from the far end; from the centre about half of that.
+  test::CheckAtMost(deepest, 50, "depth 0: levels below the centre");
+  const DualTree patches = DualTree::Build(topo, tube.Source, tube.Target, stable, 3);
+  int deepestPatch = 0;
+  for (int g : patches.DepthFirstOrder())
+  {
+    const int f = patches.Parents()[g];
+    depthOf[g] = f < 0 ? 0 : depthOf[f] + 1;
+    deepestPatch = std::max(deepestPatch, depthOf[g]);
+  }
+  test::Check(deepestPatch == 2, "depth 3: patches of three levels (deepest " + std::to_string(deepestPatch) + ")");
+
+  // 3. Each root at its longest edge in the source.
+  for (int k = 0; k < single.NumberOfComponents(); ++k)
+  {
+    const Triangle& c = topo.Cells[single.RootTriangle(k)];
+    const int a = single.RootCorner(k);
+    const double root = (tube.Source.col(c[(a + 1) % 3]) - tube.Source.col(c[a])).norm();
+    for (int e = 0; e < 3; ++e)
+    {
+      test::CheckAtMost((tube.Source.col(c[(e + 1) % 3]) - tube.Source.col(c[e])).norm(), root,
+        "root " + std::to_string(k) + ": no edge longer than its root edge");
+    }
+  }
+
+  // 4. The stable shape-space morph ends on both poses, both reconstructions.
+  for (Reconstruction r : { Reconstruction::LeastSquares, Reconstruction::Paper })
+  {
+    MorphOptions options;
+    options.MorphMethod = Method::ShapeSpace;
+    options.MorphReconstruction = r;
+    options.ArcWeighting = stable;
+    IsometricMorphCore core;
+    core.Setup(tube.Source, tube.Target, tube.Cells, options);
+    const std::string name = std::string(test::Name(r)) + ", stable tree";
+    test::CheckAtMost(RelativeMaxDistance(core.Evaluate(0.0).Positions, core.Source()), 1e-9, name + ": S(0) = S0");
+    test::CheckAtMost(
+      RelativeMaxDistance(core.Evaluate(1.0).Positions, core.AlignedTarget()), 1e-9, name + ": S(1) = aligned S1");
+  }
+  return test::Finish("TestStableForest");
+}
