@@ -333,6 +333,12 @@ def quality_sections(rows, meshes, real):
 
     return lines
 
+def refined_plainly(r):
+    """Whether r is a Refined row on its own: from the gradient's frame (no
+    middle frame) and with no normal pull, the rows the curves compare."""
+    return r["method"] == "Refined" and not r["normal_weight"] and not r["middle_iterations"]
+
+
 def plain_at(rows, mesh, n):
     return find(rows, mesh, "Refined", iterations=n, acceleration=0)
 
@@ -342,8 +348,7 @@ def plain_normal_at(rows, mesh, error):
     interpolated (in log error) between the plain points around it, or the
     plain point nearest in error when none lies on its far side."""
     pts = sorted((r["rms_length@0.5"], r["mean_normal_deg@0.5"]) for r in rows
-                 if r["mesh"] == mesh and r["method"] == "Refined" and r["acceleration"] == 0 and not r["normal_weight"]
-                 and not r["middle_iterations"])
+                 if r["mesh"] == mesh and refined_plainly(r) and r["acceleration"] == 0)
     if not pts:
         return None
     for (e0, n0), (e1, n1) in zip(pts, pts[1:]):
@@ -396,8 +401,7 @@ def convergence_section(rows, real):
              "issue 15; not rerun here) are the reference lines of the plot `convergence.png`.", "",
              "| mesh | N | plain RMS | plain frame (ms) | AA5 RMS | AA5 frame (ms) |", "|---|---|---|---|---|---|"]
     for m in real:
-        counts = sorted({int(r["iterations"]) for r in rows if r["mesh"] == m and r["method"] == "Refined"
-                         and not r["normal_weight"] and not r["middle_iterations"]
+        counts = sorted({int(r["iterations"]) for r in rows if r["mesh"] == m and refined_plainly(r)
                          and r["acceleration"] in (0, DEFAULT_ACCELERATION)})
         for n in counts:
             p, a = plain_at(rows, m, n), find(rows, m, "Refined", iterations=n)
@@ -409,9 +413,8 @@ def convergence_section(rows, real):
         if m in NRIC:
             lines.append("| %s | NRIC | %s | %s | | |" % (m, fmt(NRIC[m][0]), fmt(1000 * NRIC[m][1])))
     # What the other histories give at the default iterations.
-    histories = sorted({int(r["acceleration"]) for r in rows if r["method"] == "Refined"
-                        and r["iterations"] == DEFAULT_ITERATIONS and not r["normal_weight"]
-                        and not r["middle_iterations"]})
+    histories = sorted({int(r["acceleration"]) for r in rows if refined_plainly(r)
+                        and r["iterations"] == DEFAULT_ITERATIONS})
     if len(histories) > 1:
         lines += ["", "Anderson history at N = %d (RMS error; frame in ms):" % DEFAULT_ITERATIONS, "",
                   "| mesh | " + " | ".join("history %d" % h for h in histories) + " |",
@@ -601,9 +604,8 @@ def draw_plots(rows, meshes, real, report_dir):
     for meth in METHODS:
         pts = sorted((r["triangles"], r["frame_s"]) for r in rows
                      if r["method"] == meth and r["solver"] != "ldlt" and
-                     (meth != "Refined" or (r["iterations"] == DEFAULT_ITERATIONS and not r["normal_weight"]
-                                            and r["acceleration"] == DEFAULT_ACCELERATION
-                                            and not r["middle_iterations"])))
+                     (meth != "Refined" or (refined_plainly(r) and r["iterations"] == DEFAULT_ITERATIONS
+                                            and r["acceleration"] == DEFAULT_ACCELERATION)))
         if pts:
             ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-", label=meth)
     pts = sorted({(r["triangles"], r["normals_s"]) for r in rows if r["method"] == "Linear"})
@@ -627,8 +629,7 @@ def draw_plots(rows, meshes, real, report_dir):
         for ax, m in zip(axes.flat, shown):
             for h, style, name in ((0, "s--", "plain"), (DEFAULT_ACCELERATION, "o-", "AA%d" % DEFAULT_ACCELERATION)):
                 pts = sorted((r["frame_s"] * 1000, r["rms_length@0.5"], r["iterations"]) for r in rows
-                             if r["mesh"] == m and r["method"] == "Refined" and not r["normal_weight"]
-                             and r["acceleration"] == h and not r["middle_iterations"])
+                             if r["mesh"] == m and refined_plainly(r) and r["acceleration"] == h)
                 if pts:
                     ax.loglog([p[0] for p in pts], [p[1] for p in pts], style, label=name, markersize=4)
                     for p in pts:

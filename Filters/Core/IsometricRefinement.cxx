@@ -156,6 +156,10 @@ RefinementReport Refine(const MeshTopology& topo, const DeformationGradientMorph
     // error).
     accelerated = accelerate && iteration >= 1 && iteration + 1 < options.Iterations && anderson.Accelerate(x, g);
     x.swap(g);
+    if (workspace.AfterStep)
+    {
+      workspace.AfterStep((iteration + 1.0) / options.Iterations);
+    }
   }
   return report;
 }

@@ -18,6 +18,7 @@
 #include "AndersonAcceleration.h"
 #include "DeformationGradient.h"
 
+#include <functional>
 #include <vector>
 
 namespace imorph
@@ -74,6 +75,11 @@ struct RefinementWorkspace
   }
   Points Edges, Image;
   AndersonAcceleration Acceleration;
+  /// Called after each step with the share of the iterations done, for the
+  /// progress bar: a long refinement (the middle frame's, or many
+  /// iterations on a large mesh) must show it moves and honour an abort,
+  /// which the hook signals by throwing (the frame then has no output).
+  std::function<void(double)> AfterStep;
 };
 
 /// Refines x in place. `lengths`: interpolated length of every edge at t;

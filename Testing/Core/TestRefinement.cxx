@@ -172,6 +172,60 @@ int main()
     }
   }
   test::CheckRigidMotionKeepsLengths(horse, middle, 1e-9, "Refined from the middle frame");
+
+  // Progress from inside the iterations, the middle frame's at set-up and a
+  // frame's, and an abort honoured there: the set-up or the frame throws
+  // Aborted, and the morph's later frames are as if nothing had happened.
+  {
+    int calls = 0;
+    const ProgressCallback count = [&](double) { return ++calls, true; };
+    IsometricMorphCore withMiddle, without;
+    withMiddle.Setup(horse.X, gallop.X, horse.Cells, middle, count);
+    const int middleCalls = calls;
+    calls = 0;
+    without.Setup(horse.X, gallop.X, horse.Cells, Refined(4), count);
+    test::Check(middleCalls >= calls + 12, "set-up: a progress report per iteration of the middle frame (" +
+        std::to_string(middleCalls) + " reports, " + std::to_string(calls) + " without it)");
+    calls = 0;
+    without.Evaluate(0.5, count);
+    const int fourCalls = calls;
+    IsometricMorphCore twelve;
+    twelve.Setup(horse.X, gallop.X, horse.Cells, Refined(12));
+    calls = 0;
+    twelve.Evaluate(0.5, count);
+    test::Check(calls >= fourCalls + 8, "frame: a progress report per iteration (" + std::to_string(calls) +
+        " reports with 12, " + std::to_string(fourCalls) + " with 4)");
+    calls = 0;
+    withMiddle.Evaluate(0.5, count);
+    const Points undisturbed = withMiddle.Evaluate(0.3).Positions;
+
+    int left = middleCalls - 6; // into the middle frame's iterations
+    const ProgressCallback stopLate = [&](double) { return --left > 0; };
+    bool aborted = false;
+    IsometricMorphCore stopped;
+    try
+    {
+      stopped.Setup(horse.X, gallop.X, horse.Cells, middle, stopLate);
+    }
+    catch (const Aborted&)
+    {
+      aborted = true;
+    }
+    test::Check(aborted && left == 0, "set-up: aborted within the middle frame's iterations");
+    left = calls - 2;
+    aborted = false;
+    try
+    {
+      withMiddle.Evaluate(0.3, stopLate);
+    }
+    catch (const Aborted&)
+    {
+      aborted = true;
+    }
+    test::Check(aborted && left == 0, "frame: aborted within its iterations");
+    test::Check((withMiddle.Evaluate(0.3).Positions.array() == undisturbed.array()).all(),
+      "after an aborted frame, the same frame again: bit-identical");
+  }
   // With no iterations a frame, the frame at t = 1/2 is the middle frame
   // itself: its triangles' offsets restore its edges exactly, and the one
   // solve puts them back where they were.
