@@ -10,7 +10,7 @@ vtk_module_autoinit(TARGETS MorphBenchmark MODULES VTK::IOPLY)
 # silently break.
 if (BUILD_TESTING)
   isometricmorph_add_checked_test(NAME Benchmark.Quick
-    EXPECT "benchmark: 16 results parsed, 2 scaling rounds, 30 continuity rows, 2 cost rounds"
+    EXPECT "benchmark: 16 results parsed, 2 scaling rounds, 60 continuity rows, 2 cost rounds"
     COMMAND "${SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/benchmark.py" --quick
       --build "${PROJECT_BINARY_DIR}" --data "${PROJECT_SOURCE_DIR}/Data"
       --out "${CMAKE_CURRENT_BINARY_DIR}/quick")

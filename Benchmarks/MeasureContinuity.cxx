@@ -6,6 +6,9 @@
 // (the RMS relative edge-length error at t = 0.5, what its continuity costs):
 //   accuracy <mesh> <method> rms_length <e>
 //   continuity <mesh> <method> <k> ratio <r> max_point_change <c> worst_seed <s>
+// and the same with the noise on the source (in a series of poses, each is
+// the source of a segment):
+//   source_continuity <mesh> <method> <k> ratio <r> max_point_change <c> worst_seed <s>
 //
 //   MeasureContinuity MESH SOURCE.ply TARGET.ply [METHOD...]
 // METHOD: Linear, LeastSquares, LeastSquaresStableTree (the stable forest
@@ -106,6 +109,13 @@ int main(int argc, char* argv[])
         const ContinuityMeasure m = MeasureContinuity(a.X, b.X, a.Cells, options, k, 5);
         std::printf("continuity %s %s %g ratio %.4g max_point_change %.4g worst_seed %d\n", argv[1], method.c_str(), k,
           m.Ratio, m.MaxPointChange, m.WorstSeed);
+        std::fflush(stdout);
+      }
+      for (double k : { 0.001, 0.01, 0.05 })
+      {
+        const ContinuityMeasure m = MeasureSourceContinuity(a.X, b.X, a.Cells, options, k, 5);
+        std::printf("source_continuity %s %s %g ratio %.4g max_point_change %.4g worst_seed %d\n", argv[1],
+          method.c_str(), k, m.Ratio, m.MaxPointChange, m.WorstSeed);
         std::fflush(stdout);
       }
     }

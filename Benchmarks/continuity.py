@@ -19,7 +19,7 @@ METHODS = [("Refined", "Refined (default)"), ("RefinedPlain", "Refined, its iter
            ("DeformationGradient", "DeformationGradient"),
            ("LeastSquares", "ShapeSpace, the paper's tree"),
            ("LeastSquaresStableTree", "ShapeSpace, the stable tree"), ("Linear", "Linear")]
-FIELDS = ["mesh", "method", "k", "ratio", "max_point_change", "worst_seed", "rms_length"]
+FIELDS = ["mesh", "method", "k", "ratio", "max_point_change", "worst_seed", "rms_length", "noisy"]
 # Targets: the default and DeformationGradient at every k; the stable tree at the smallest.
 BOUND = 0.8
 MOVE_BOUND = 0.2
@@ -42,19 +42,39 @@ def measure(build, out_csv, pairs, run):
                 p = line.split()
                 if p and p[0] == "accuracy":
                     accuracy[p[2]] = p[4]
-                if p and p[0] == "continuity":
-                    w.writerow([p[1], p[2], p[3], p[5], p[7], p[9], accuracy.get(p[2], "")])
+                if p and p[0] in ("continuity", "source_continuity"):
+                    w.writerow([p[1], p[2], p[3], p[5], p[7], p[9], accuracy.get(p[2], ""),
+                                "source" if p[0] == "source_continuity" else "target"])
             f.flush()
 
 
 def read(path):
     with open(path) as f:
-        return [dict(r, k=float(r["k"]), ratio=float(r["ratio"]), max_point_change=float(r["max_point_change"]))
+        return [dict(r, k=float(r["k"]), ratio=float(r["ratio"]), max_point_change=float(r["max_point_change"]),
+                     noisy=r.get("noisy") or "target")
                 for r in csv.DictReader(f)]
 
 
-def section(rows):
+def source_table(rows):
+    """The lines of the table for noise on the source (no targets)."""
+    meshes = list(dict.fromkeys(r["mesh"] for r in rows))
+    ks = sorted({r["k"] for r in rows})
+    at = {(r["mesh"], r["method"], r["k"]): r for r in rows}
+    lines = ["", "The same with the noise on the source (sigma = k of its mean edge lengths) and the target clean:",
+             "in a series of poses each one is the source of a segment. No target bounds it.", "",
+             "| mesh | method | " + " | ".join("k = %g" % k for k in ks) + " |", "|---|---|" + "---|" * len(ks)]
+    for mesh in meshes:
+        for method, label in METHODS:
+            cells = [("%.3g (%.3g)" % (at[mesh, method, k]["ratio"], at[mesh, method, k]["max_point_change"])
+                      if (mesh, method, k) in at else "-") for k in ks]
+            if any(c != "-" for c in cells):
+                lines.append("| %s | %s | %s |" % (mesh, label, " | ".join(cells)))
+    return lines
+
+
+def section(all_rows):
     """The report's lines and, separately, (label, value, bound) for each target."""
+    rows = [r for r in all_rows if r["noisy"] == "target"]
     meshes = list(dict.fromkeys(r["mesh"] for r in rows))
     ks = sorted({r["k"] for r in rows})
     at = {(r["mesh"], r["method"], r["k"]): r for r in rows}
@@ -85,16 +105,14 @@ def section(rows):
     lines += ["", "The paper's tree is the minimum spanning tree of the dual graph weighted by the dihedral-angle",
               "change between the poses: noise reorders nearly equal weights, so another tree, and with it another",
               "reconstruction, is chosen. The stable tree (`ArcWeights` Stable) depends on the connectivity alone.",
-              "One tree of the whole mesh from its centre is not enough (0.53 to 10.5 at k = 0.001, measured while",
-              "choosing): the tree placement carries the interpolated data's inconsistency down every path, and the",
-              "move under noise grows with the depth in the tree (on the camel, 3.5 times the noise near the root,",
-              "19 times 150 levels down). Cut into patches of one level, every triangle is placed from its own",
-              "longest edge and its normal and the least-squares stitching joins them; deeper patches carry one",
-              "triangle's turn into the next, and where a normal's SLERP runs nearly along the edge carried in, the",
-              "next triangle flips (at k = 0.001 on the unseen hand 0 -> 10, patches of 1, 2 and 3 levels give 3.7,",
-              "7.7 and 13.7, on the unseen elephant 1 -> 2 1.8, 4.5 and 6.1). That flip is left at one level too, where",
-              "a triangle turns by most of a half turn and its edge's SLERP meets its normal's: it is the 3.7. Turning",
-              "the root edge with the normal and then about it fails where that twist nears a half turn (12.6 there).",
+              "A tree of the whole mesh, even from its centre, is not enough: the tree placement carries the",
+              "interpolated data's inconsistency down every path, and a point's move under noise grows with its",
+              "depth in the tree. So the stable forest cuts it into patches of one level: every triangle is placed",
+              "on its own, in the plane of its normal's SLERP, turned by the fit of its three edges to their",
+              "directions' SLERPs (`ShapeSpaceSegment::RootTurn`), and the least-squares stitching joins them.",
+              "Deeper patches carry one triangle's turn into the next, and where a normal's SLERP runs nearly along",
+              "the edge carried in, the next triangle flips; one edge of each triangle instead of the fit is a",
+              "choice that noise on a pose changes.",
               "A triangulated polygon keeps its one tree, and stays exact.",
               "",
               "The deformation gradient turns each triangle by the rotation of its own gradient pooled with its",
@@ -110,5 +128,9 @@ def section(rows):
               "almost nothing, and noise picks among them. The acceleration, which gets further in as many",
               "iterations, moves toward that sensitivity. 30 plain iterations are the accuracy the default must",
               "reach (the convergence targets); where they already miss a continuity bound (the elephant and the",
-              "camel at k = 0.05, the camel's largest move at k = 0.01), this energy cannot meet both.", ""]
+              "camel at k = 0.05, the camel's largest move at k = 0.01), this energy cannot meet both."]
+    sources = [r for r in all_rows if r["noisy"] == "source"]
+    if sources:
+        lines += source_table(sources)
+    lines.append("")
     return lines, targets

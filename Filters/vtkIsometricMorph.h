@@ -107,8 +107,9 @@
  *
  * Valid but hard meshes have defined results. Boundaries need nothing
  * special. Edges with three or more triangles give no dual arcs, so the
- * dual graph may fall into several components: each is rooted at its
- * lowest-numbered triangle and placed on its own; a point shared by several
+ * dual graph may fall into several components: each is rooted at a fixed
+ * triangle (the paper's tree: its lowest-numbered one) and placed on its
+ * own; a point shared by several
  * components gets rows (or candidates) from each. Separate connected pieces
  * are each anchored (or their centroid moved) onto their linear path, none
  * lost. Triangles of (numerically) zero area in either pose have no normal
@@ -318,7 +319,9 @@ public:
 
   ///@{
   /**
-   * Weighting of dual-graph arcs for the spanning tree. Default DIHEDRAL_CHANGE.
+   * The spanning tree of the dual graph the shape space is rebuilt along:
+   * DIHEDRAL_CHANGE (default, the paper's) or STABLE (from the connectivity
+   * alone, continuous in the poses).
    */
   vtkSetClampMacro(ArcWeights, int, DIHEDRAL_CHANGE, STABLE);
   vtkGetMacro(ArcWeights, int);

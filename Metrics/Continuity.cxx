@@ -36,6 +36,13 @@ ContinuityMeasure MeasureContinuity(const Points& source, const Points& target, 
     [&](const Points& y) { return InPlace(source, y, cells, options, t); }, target, cells, k, seeds);
 }
 
+ContinuityMeasure MeasureSourceContinuity(const Points& source, const Points& target, const Triangles& cells,
+  const MorphOptions& options, double k, int seeds, double t)
+{
+  return MeasureContinuityOf(
+    [&](const Points& y) { return InPlace(y, target, cells, options, t); }, source, cells, k, seeds);
+}
+
 ContinuityMeasure MeasureContinuityOf(const std::function<Points(const Points& target)>& morph,
   const Points& target, const Triangles& cells, double k, int seeds)
 {

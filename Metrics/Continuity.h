@@ -34,6 +34,11 @@ ContinuityMeasure MeasureContinuityOf(const std::function<Points(const Points& t
 /// the morph at t with `options`.
 ContinuityMeasure MeasureContinuity(const Points& source, const Points& target, const Triangles& cells,
   const MorphOptions& options, double k, int seeds, double t = 0.5);
+
+/// The same with the noise on the source instead (k times the source's mean
+/// edge length): in a series of poses each is the source of a segment.
+ContinuityMeasure MeasureSourceContinuity(const Points& source, const Points& target, const Triangles& cells,
+  const MorphOptions& options, double k, int seeds, double t = 0.5);
 }
 
 #endif

@@ -163,10 +163,11 @@
           the change of dihedral angle between the poses, which follows the
           rigid parts; noise on a pose picks another tree, so the morph jumps.
           Stable: from the connectivity alone, continuous in the poses; with
-          LeastSquares every triangle is placed from its own longest edge and
-          normal, then all are stitched (a triangulated polygon keeps one
-          tree, and stays exact); the Paper reconstruction takes one
-          breadth-first tree from the mesh's centre.
+          LeastSquares every triangle is placed on its own, in the plane of
+          its normal's SLERP and turned by the best fit of its edges to their
+          directions' SLERPs, then all are stitched (a triangulated polygon
+          keeps one tree, and stays exact); the Paper reconstruction takes
+          one breadth-first tree from the centre of each piece.
         </Documentation>
       </IntVectorProperty>
       <IdTypeVectorProperty name="CandidateBudget" command="SetCandidateBudget"

@@ -52,25 +52,6 @@ std::vector<std::pair<int, int>> MinimumSpanningArcs(
   }
   return treeArcs;
 }
-
-// The local point of triangle g before its longest edge in x (edge k runs
-// from point k to point k + 1), the lowest on a tie.
-int LongestEdgeCorner(const MeshTopology& topo, const Points& x, int g)
-{
-  const Triangle& c = topo.Cells[g];
-  int best = 0;
-  double longest = -1.0;
-  for (int k = 0; k < 3; ++k)
-  {
-    const double l = (x.col(c[(k + 1) % 3]) - x.col(c[k])).squaredNorm();
-    if (l > longest)
-    {
-      longest = l;
-      best = k;
-    }
-  }
-  return best;
-}
 }
 
 DualTree DualTree::Build(
@@ -134,7 +115,6 @@ DualTree DualTree::Build(
     }
     const int k = static_cast<int>(tree.Roots.size());
     tree.Roots.push_back(root);
-    tree.Corners.push_back(weights == ArcWeights::Stable ? LongestEdgeCorner(topo, x0, root) : 0);
     tree.Component[root] = k;
     stack.assign(1, root);
     while (!stack.empty())

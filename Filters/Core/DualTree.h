@@ -24,11 +24,10 @@ public:
 
   /// Levels per patch of the stable forest where the reconstruction reads
   /// each copy's edges only (the least-squares stitching): one, so every
-  /// triangle of a cyclic dual graph is placed from its own root edge and
-  /// normal. Deeper patches carry one triangle's turn into the next, and
-  /// where a normal's SLERP runs nearly along the edge carried in, the next
-  /// triangle flips under noise: at k = 0.001 on the unseen hand 0 -> 10,
-  /// 3.7 at one level, 7.7 at two, 13.7 at three (MeasureContinuity).
+  /// triangle of a cyclic dual graph is placed on its own as a root (turned
+  /// by ShapeSpaceSegment::RootTurn::FittedToEdges). Deeper patches carry
+  /// one triangle's turn into the next, and where a normal's SLERP runs
+  /// nearly along the edge carried in, the next triangle flips under noise.
   static constexpr int StablePatchDepth = 1;
 
   DualTree() = default;
@@ -40,17 +39,13 @@ public:
   /// the triangle's first edge.
   ///
   /// Stable: the breadth-first patches of `patchDepth` levels (0: one tree
-  /// per component), each rooted at its longest edge in the source pose x0,
-  /// whose direction noise turns least (a root takes its in-plane direction
-  /// from that one edge; ties to the lowest corner).
+  /// per component), each rooted at its root triangle's first point and
+  /// edge too.
   static DualTree Build(const MeshTopology& topo, const Points& x0, const Points& x1,
     ArcWeights weights = ArcWeights::DihedralChange, int patchDepth = 0);
 
   int NumberOfComponents() const { return static_cast<int>(this->Roots.size()); }
   int RootTriangle(int component) const { return this->Roots[component]; }
-  /// The root triangle's local point the tree is rooted at: its root edge
-  /// runs from this corner to the next, its third point is the one after.
-  int RootCorner(int component) const { return this->Corners[component]; }
   /// Component of each triangle.
   const std::vector<int>& Components() const { return this->Component; }
   /// Parent triangle in the tree, -1 at a root.
@@ -62,7 +57,6 @@ public:
 
 private:
   std::vector<int> Roots;
-  std::vector<int> Corners;
   std::vector<int> Component;
   std::vector<int> Parent;
   std::vector<int> Order;

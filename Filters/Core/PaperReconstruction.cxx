@@ -93,12 +93,12 @@ CandidateStatistics PaperReconstruction::Reconstruct(const MeshTopology& topo, c
       // root edge direction.
       const int k = tree.Components()[g];
       const Vec3 a = s.RootPositions.col(k);
-      const Vec3 b = a + s.Lengths[te[p.A]] * s.RootDirections.col(k);
-      add(c[p.A], a, 1.0);
+      const Vec3 b = a + s.Lengths[te[0]] * s.RootDirections.col(k);
+      add(c[0], a, 1.0);
       ++clock;
-      add(c[p.B], b, 1.0);
+      add(c[1], b, 1.0);
       ++clock;
-      add(c[kc], PlaceExtended(a, b, lca, lbc, normal, clamped), 1.0);
+      add(c[2], PlaceExtended(a, b, lca, lbc, normal, clamped), 1.0);
       stats.ClampedPlacements += clamped ? 1 : 0;
       continue;
     }

@@ -3,6 +3,7 @@
 
 #include "ParallelBlocks.h"
 #include "Slerp.h"
+#include "TrianglePlacement.h"
 
 #include <Eigen/Geometry>
 
@@ -28,9 +29,8 @@ ShapeSpacePoint Encode(
   for (int k = 0; k < nc; ++k)
   {
     const Triangle& r = topo.Cells[tree.RootTriangle(k)];
-    const int a = r[tree.RootCorner(k)], b = r[(tree.RootCorner(k) + 1) % 3];
-    s.RootPositions.col(k) = x.col(a);
-    const Vec3 d = x.col(b) - x.col(a);
+    s.RootPositions.col(k) = x.col(r[0]);
+    const Vec3 d = x.col(r[1]) - x.col(r[0]);
     // A zero-length root edge has no direction: any unit vector in the
     // triangle's plane keeps the encoding valid.
     s.RootDirections.col(k) = UnitOrPerpendicular(d, s.Normals.col(tree.RootTriangle(k)));
@@ -39,7 +39,8 @@ ShapeSpacePoint Encode(
 }
 
 ShapeSpaceSegment::ShapeSpaceSegment(
-  const MeshTopology& topo, const DualTree& tree, const Points& x0, const Points& x1)
+  const MeshTopology& topo, const DualTree& tree, const Points& x0, const Points& x1, RootTurn roots)
+  : Roots(roots)
 {
   const Points n0 = TriangleNormals(topo, x0);
   const Points n1 = TriangleNormals(topo, x1);
@@ -55,12 +56,66 @@ ShapeSpaceSegment::ShapeSpaceSegment(
     this->NormalArcs[g] =
       ArcOf(this->S0.Normals.col(g), this->S1.Normals.col(g), x0.col(c[1]) - x0.col(c[0]));
   }
+  if (roots == RootTurn::FittedToEdges)
+  {
+    for (int k = 0; k < tree.NumberOfComponents(); ++k)
+    {
+      this->RootTriangles.push_back(tree.RootTriangle(k));
+      this->RootEdges.push_back(topo.TriangleEdges[tree.RootTriangle(k)]);
+    }
+    return;
+  }
   this->RootArcs.resize(tree.NumberOfComponents());
   for (int k = 0; k < tree.NumberOfComponents(); ++k)
   {
     this->RootArcs[k] = ArcOf(this->S0.RootDirections.col(k), this->S1.RootDirections.col(k),
       this->S0.Normals.col(tree.RootTriangle(k)));
   }
+}
+
+namespace
+{
+// A root triangle's three edges (from point k to k + 1) rebuilt from its root
+// edge direction u, its normal n and its lengths, first point at the origin.
+void RootTriangleEdges(const Vec3& u, const Vec3& n, const Eigen::VectorXd& lengths,
+  const std::array<int, 3>& te, Vec3 (&e)[3])
+{
+  bool clamped = false;
+  const Vec3 b = lengths[te[0]] * u;
+  const Vec3 c = PlaceThirdPoint(Vec3::Zero(), b, lengths[te[2]], lengths[te[1]], n, clamped);
+  e[0] = b;
+  e[1] = c - b;
+  e[2] = -c;
+}
+}
+
+Vec3 ShapeSpaceSegment::FittedRootDirection(int k, double t, const ShapeSpacePoint& s) const
+{
+  const int g = this->RootTriangles[k];
+  const std::array<int, 3>& te = this->RootEdges[k];
+  Vec3 e0[3], e1[3], e[3];
+  RootTriangleEdges(this->S0.RootDirections.col(k), this->S0.Normals.col(g), this->S0.Lengths, te, e0);
+  RootTriangleEdges(this->S1.RootDirections.col(k), this->S1.Normals.col(g), this->S1.Lengths, te, e1);
+  // The triangle at t with its root edge along any direction p in its
+  // plane, then turned about n by the angle that best fits its edges to the
+  // SLERPs of theirs: maximising sum_j w_j (R e_j) . d_j over turns R about
+  // n, each edge weighted by its length (in e_j) and by how far it turns.
+  const Vec3 n = s.Normals.col(g);
+  const Vec3 p = AnyPerpendicular(n);
+  RootTriangleEdges(p, n, s.Lengths, te, e);
+  double along = 0.0, across = 0.0;
+  for (int j = 0; j < 3; ++j)
+  {
+    const Vec3 a = UnitOr(e0[j], p), b = UnitOr(e1[j], p);
+    const Vec3 d = Slerp(a, b, t, this->S0.Normals.col(g));
+    // An edge turning by nearly a half turn has no stable great circle: its
+    // weight fades to 0 there, continuously.
+    const double w = 0.5 * (1.0 + a.dot(b));
+    along += w * e[j].dot(d);
+    across += w * n.dot(e[j].cross(d));
+  }
+  const double angle = std::atan2(across, along);
+  return std::cos(angle) * p + std::sin(angle) * n.cross(p);
 }
 
 ShapeSpacePoint ShapeSpaceSegment::Interpolate(double t) const
@@ -74,12 +129,6 @@ void ShapeSpaceSegment::Interpolate(double t, ShapeSpacePoint& s) const
 {
   s.Lengths = InterpolatedLengths(this->S0.Lengths, this->S1.Lengths, t);
   s.RootPositions = (1.0 - t) * this->S0.RootPositions + t * this->S1.RootPositions;
-  s.RootDirections.resize(3, this->S0.RootDirections.cols());
-  for (Eigen::Index k = 0; k < s.RootDirections.cols(); ++k)
-  {
-    s.RootDirections.col(k) = SlerpAlong(
-      this->S0.RootDirections.col(k), this->S1.RootDirections.col(k), this->RootArcs[k], t);
-  }
   s.Normals.resize(3, this->S0.Normals.cols());
   ForEachBlock(static_cast<int>(s.Normals.cols()), 0, [&](int begin, int end) {
     for (int g = begin; g < end; ++g)
@@ -88,12 +137,23 @@ void ShapeSpaceSegment::Interpolate(double t, ShapeSpacePoint& s) const
         SlerpAlong(this->S0.Normals.col(g), this->S1.Normals.col(g), this->NormalArcs[g], t);
     }
   });
+  s.RootDirections.resize(3, this->S0.RootDirections.cols());
+  ForEachBlock(static_cast<int>(s.RootDirections.cols()), 0, [&](int begin, int end) {
+    for (int k = begin; k < end; ++k)
+    {
+      s.RootDirections.col(k) = this->Roots == RootTurn::FittedToEdges
+        ? this->FittedRootDirection(k, t, s)
+        : SlerpAlong(this->S0.RootDirections.col(k), this->S1.RootDirections.col(k), this->RootArcs[k], t);
+    }
+  });
 }
 
 EncodedPoses::EncodedPoses(
   const MeshTopology& topo, const Points& x0, const Points& x1, DualTree::ArcWeights weights, int patchDepth)
   : Tree(DualTree::Build(topo, x0, x1, weights, patchDepth))
-  , Segment(topo, this->Tree, x0, x1)
+  , Segment(topo, this->Tree, x0, x1,
+      weights == DualTree::ArcWeights::Stable ? ShapeSpaceSegment::RootTurn::FittedToEdges
+                                              : ShapeSpaceSegment::RootTurn::Slerp)
 {
 }
 

@@ -33,10 +33,28 @@ class ShapeSpaceSegment
 {
 public:
   ShapeSpaceSegment() = default;
-  ShapeSpaceSegment(const MeshTopology& topo, const DualTree& tree, const Points& x0,
-    const Points& x1);
+  /// How each root edge turns from S0 to S1.
+  enum class RootTurn
+  {
+    /// Its direction by SLERP, as the paper's shape space has it.
+    Slerp,
+    /// In its triangle's plane (the normal's SLERP) by the turn that best
+    /// fits its triangle's three edges to their own directions' SLERPs,
+    /// each weighted by its length and by (1 + cos) of its turn. One edge
+    /// would be a choice: a short one turns with the slightest noise, the
+    /// longest is another edge after noise; a root edge SLERPed on its own can
+    /// run parallel to the normal, where its triangle flips; and an edge
+    /// turning by nearly a half turn has no stable great circle. The fit is
+    /// continuous in both poses, and exact at them. For the stable forest,
+    /// whose roots are most triangles.
+    FittedToEdges
+  };
 
-  /// s(t): lengths and root positions linear, directions by SLERP (robust at 0 and pi).
+  ShapeSpaceSegment(const MeshTopology& topo, const DualTree& tree, const Points& x0,
+    const Points& x1, RootTurn roots = RootTurn::Slerp);
+
+  /// s(t): lengths and root positions linear, directions by SLERP (robust at
+  /// 0 and pi), root edges as `roots` says.
   ShapeSpacePoint Interpolate(double t) const;
   /// The same into `s`, reusing its storage (a frame then allocates nothing
   /// of the mesh's size here).
@@ -51,6 +69,11 @@ private:
   // The arcs from S0's directions to S1's, computed once (see SlerpArc).
   std::vector<SlerpArc> NormalArcs;
   std::vector<SlerpArc> RootArcs;
+  RootTurn Roots = RootTurn::Slerp;
+  // FittedToEdges: per component its root triangle and that triangle's edges.
+  std::vector<int> RootTriangles;
+  std::vector<std::array<int, 3>> RootEdges;
+  Vec3 FittedRootDirection(int k, double t, const ShapeSpacePoint& s) const;
 };
 
 /// Both poses in shape space along their dual tree, with s(t) interpolated

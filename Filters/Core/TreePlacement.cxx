@@ -17,7 +17,7 @@ std::vector<bool> ChooseAnchors(const MeshTopology& topo, const DualTree& tree)
   // Roots in component order: the lowest-numbered component of a piece wins.
   for (int k = 0; k < tree.NumberOfComponents(); ++k)
   {
-    const int v = topo.Cells[tree.RootTriangle(k)][tree.RootCorner(k)];
+    const int v = topo.Cells[tree.RootTriangle(k)][0];
     if (!pieceAnchored[piece[v]])
     {
       pieceAnchored[piece[v]] = true;
@@ -43,7 +43,6 @@ std::vector<int> ThirdPointIndices(const MeshTopology& topo, const DualTree& tre
     const int f = tree.Parents()[g];
     if (f < 0)
     {
-      third[g] = (tree.RootCorner(tree.Components()[g]) + 2) % 3;
       continue;
     }
     for (int k = 0; k < 3; ++k)
@@ -65,12 +64,24 @@ constexpr size_t ParallelTriangles = 20000;
 
 // The walk order: the path from a root to the triangle whose subtree is
 // closest to half of all triangles, then that subtree, then the rest, each
-// in depth-first order (so parents still come before their children).
+// in depth-first order (so parents still come before their children). In a
+// forest of many small trees (the stable one) no subtree is near half, but
+// the trees before some root are: then no path, those trees, and the rest.
 std::vector<int> SplitWalk(const DualTree& tree, size_t& subtreeBegin, size_t& subtreeEnd)
 {
   const std::vector<int>& order = tree.DepthFirstOrder();
   const std::vector<int>& parents = tree.Parents();
   const size_t m = order.size();
+  size_t treesBefore = 0, treesOff = m;
+  for (size_t i = 0; i < m; ++i)
+  {
+    const size_t off = i > m / 2 ? i - m / 2 : m / 2 - i;
+    if (parents[order[i]] < 0 && off < treesOff)
+    {
+      treesOff = off;
+      treesBefore = i;
+    }
+  }
   std::vector<size_t> size(parents.size(), 1);
   for (auto it = order.rbegin(); it != order.rend(); ++it)
   {
@@ -89,6 +100,12 @@ std::vector<int> SplitWalk(const DualTree& tree, size_t& subtreeBegin, size_t& s
       best = off;
       split = g;
     }
+  }
+  if (treesOff < best)
+  {
+    subtreeBegin = 0;
+    subtreeEnd = treesBefore;
+    return order;
   }
   std::vector<char> placed(parents.size(), 0);
   std::vector<int> walk;
@@ -148,7 +165,7 @@ TreePlacementPlan::TreePlacementPlan(const MeshTopology& topo, const DualTree& t
     {
       step.ParentA = -1 - tree.Components()[g];
       step.ParentB = -1;
-      step.RootEdge = te[p.A]; // from the root corner A to B
+      step.RootEdge = te[0]; // a root's third point is 2: A = 0, B = 1
     }
     else
     {

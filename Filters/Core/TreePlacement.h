@@ -21,8 +21,8 @@ struct TriangleSoup
 };
 
 /// For each triangle g with a parent, the local index of its third point (the
-/// one not shared with the parent); for a root, the corner after its root
-/// edge. Computed once per input.
+/// one not shared with the parent); for a root, 2 (its first edge is the
+/// root edge). Computed once per input.
 std::vector<int> ThirdPointIndices(const MeshTopology& topo, const DualTree& tree);
 
 /// The points, per connected piece of the vertex graph, to anchor: the root

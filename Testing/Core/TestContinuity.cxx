@@ -19,8 +19,10 @@
 //    pair: at most 0.6 (pooled rotations give at most 0.53, per-triangle
 //    ones up to 0.78); and for both no point moving more than 0.2 mean edge
 //    lengths at k = 0.01. ShapeSpace along the stable tree on every bundled
-//    pair at k = 0.001: at most 0.7 (measured 0.50 to 0.56; the paper's tree
-//    gives 8 to 165, a breadth-first tree of the whole mesh 0.5 to 10).
+//    pair at k = 0.001: at most 0.75 (measured 0.50 to 0.71; the paper's
+//    tree gives 8 to 165, a breadth-first tree of the whole mesh 0.5 to 10),
+//    and with the noise on the source instead at most 1.1 (measured 0.50 to
+//    1.03; each root turned with its longest edge in the source, 1.3 to 3.6).
 // 4. The measure for each method on every bundled pair, printed.
 #include "Continuity.h"
 #include "DeformationGradient.h"
@@ -198,7 +200,9 @@ int main()
         }
         if (k == 0.001 && v.Options.ArcWeighting == DualTree::ArcWeights::Stable)
         {
-          test::CheckAtMost(m.Ratio, 0.7, what + ": output change / noise");
+          test::CheckAtMost(m.Ratio, 0.75, what + ": output change / noise");
+          const ContinuityMeasure s = MeasureSourceContinuity(a.X, b.X, a.Cells, v.Options, k, 5);
+          test::CheckAtMost(s.Ratio, 1.1, what + ", the noise on the source: output change / noise");
         }
         if (asserted && k == 0.01)
         {

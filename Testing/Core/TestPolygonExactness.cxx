@@ -33,7 +33,9 @@ int main()
       core.Setup(x0, x1, cells, options);
       const std::string name = std::string(variant % 3 == 2 ? "Refined" : test::Name(r)) +
         (stable ? ", stable tree" : "") + (align ? " aligned" : " unaligned");
-      test::Check(DualTree::Build(core.Topology(), core.Source(), core.AlignedTarget()).NumberOfComponents() == 1,
+      test::Check(DualTree::Build(core.Topology(), core.Source(), core.AlignedTarget(), options.ArcWeighting,
+                    DualTree::StablePatchDepth)
+          .NumberOfComponents() == 1,
         name + ": the strip's dual graph is one tree");
       const Eigen::VectorXd l0 = EdgeLengths(core.Topology(), core.Source());
       const Eigen::VectorXd l1 = EdgeLengths(core.Topology(), core.AlignedTarget());

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The stable spanning forest (DualTree::ArcWeights::Stable): taken from the
-// connectivity alone, so a pose's noise cannot change it; every triangle of a
-// cyclic dual graph its own root at one level per patch, one breadth-first
-// tree from the centre at none; each root at its longest edge in the source;
-// and the stable shape-space morph still ends on both poses.
+// connectivity alone, so no pose can change it; every triangle of a cyclic
+// dual graph its own root at one level per patch, one breadth-first tree
+// from the centre at none; and the stable shape-space morph, whose roots turn
+// by the fit to their edges, still ends on both poses.
 #include "SyntheticMeshes.h"
 #include "TestHelpers.h"
 
@@ -18,7 +18,7 @@ bool SameForest(const DualTree& a, const DualTree& b)
     return false;
   for (int k = 0; k < a.NumberOfComponents(); ++k)
   {
-    if (a.RootTriangle(k) != b.RootTriangle(k) || a.RootCorner(k) != b.RootCorner(k))
+    if (a.RootTriangle(k) != b.RootTriangle(k))
       return false;
   }
   return true;
@@ -32,8 +32,8 @@ int main()
   const int m = static_cast<int>(topo.Cells.size());
   const auto stable = DualTree::ArcWeights::Stable;
 
-  // 1. Nothing of the target enters: another target, or noise on it, gives
-  //    the same forest, at every patch depth.
+  // 1. Nothing of the poses enters: other poses, or noise on them, give the
+  //    same forest, at every patch depth.
   const test::PosePair other = test::TwistedTube(2.5);
   Points noisy = tube.Target;
   for (Eigen::Index i = 0; i < noisy.size(); ++i)
@@ -48,6 +48,8 @@ int main()
       at + ": the same forest for another target");
     test::Check(SameForest(t, DualTree::Build(topo, tube.Source, noisy, stable, depth)),
       at + ": the same forest for a noisy target");
+    test::Check(SameForest(t, DualTree::Build(topo, noisy, other.Target, stable, depth)),
+      at + ": the same forest for another source");
   }
   // The paper's tree does depend on the target (the case is not trivial).
   test::Check(!SameForest(DualTree::Build(topo, tube.Source, tube.Target),
@@ -82,20 +84,7 @@ int main()
   }
   test::Check(deepestPatch == 2, "depth 3: patches of three levels (deepest " + std::to_string(deepestPatch) + ")");
 
-  // 3. Each root at its longest edge in the source.
-  for (int k = 0; k < single.NumberOfComponents(); ++k)
-  {
-    const Triangle& c = topo.Cells[single.RootTriangle(k)];
-    const int a = single.RootCorner(k);
-    const double root = (tube.Source.col(c[(a + 1) % 3]) - tube.Source.col(c[a])).norm();
-    for (int e = 0; e < 3; ++e)
-    {
-      test::CheckAtMost((tube.Source.col(c[(e + 1) % 3]) - tube.Source.col(c[e])).norm(), root,
-        "root " + std::to_string(k) + ": no edge longer than its root edge");
-    }
-  }
-
-  // 4. The stable shape-space morph ends on both poses, both reconstructions.
+  // 3. The stable shape-space morph ends on both poses, both reconstructions.
   for (Reconstruction r : { Reconstruction::LeastSquares, Reconstruction::Paper })
   {
     MorphOptions options;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The tree placement's walk, split once for two threads (the path to the
-// subtree nearest half the triangles, then that subtree and the rest): at
+// subtree nearest half the triangles, then that subtree and the rest; in the
+// stable forest, the trees before the root nearest half, and the rest): at
 // the source's own shape-space point every triangle's copy lands on the
 // source (so every parent was placed before its children, on whichever
 // part), and the two-thread soup is bit-identical to the one-thread one.
@@ -11,14 +12,18 @@ using namespace imorph;
 
 namespace
 {
-void CheckPair(const std::string& sourceFile, const std::string& targetFile)
+void CheckPair(const std::string& sourceFile, const std::string& targetFile, bool stable)
 {
   const PlyMesh source = ReadPly(test::DataFile(sourceFile));
   const PlyMesh target = ReadPly(test::DataFile(targetFile));
   const MeshTopology topo = MeshTopology::Build(static_cast<int>(source.X.cols()), source.Cells);
   const Points x1 = AlignRigidly(target.X, source.X).Apply(target.X);
-  const DualTree tree = DualTree::Build(topo, source.X, x1);
-  const ShapeSpaceSegment segment(topo, tree, source.X, x1);
+  const DualTree tree = stable
+    ? DualTree::Build(topo, source.X, x1, DualTree::ArcWeights::Stable, DualTree::StablePatchDepth)
+    : DualTree::Build(topo, source.X, x1);
+  const ShapeSpaceSegment segment(topo, tree, source.X, x1,
+    stable ? ShapeSpaceSegment::RootTurn::FittedToEdges : ShapeSpaceSegment::RootTurn::Slerp);
+  const std::string name = sourceFile + (stable ? ", the stable forest" : "");
   const TreePlacementPlan plan(topo, tree);
 
   // At t = 0 the copies are the source's points, up to round-off along the
@@ -34,8 +39,8 @@ void CheckPair(const std::string& sourceFile, const std::string& targetFile)
     }
   }
   test::CheckAtMost(worst / BoundingBoxDiagonal(source.X), 1e-8,
-    sourceFile + ": largest distance of a copy to its source point at t = 0, relative to the diagonal");
-  test::Check(soup.ClampedTriangles == 0, sourceFile + ": no clamped triangle at t = 0");
+    name + ": largest distance of a copy to its source point at t = 0, relative to the diagonal");
+  test::Check(soup.ClampedTriangles == 0, name + ": no clamped triangle at t = 0");
 
   for (double t : { 0.3, 0.5 })
   {
@@ -44,14 +49,17 @@ void CheckPair(const std::string& sourceFile, const std::string& targetFile)
     plan.Place(s, parallel);
     plan.Place(s, serial, false);
     test::Check(parallel.Copies == serial.Copies && parallel.ClampedTriangles == serial.ClampedTriangles,
-      sourceFile + ": two-thread and one-thread placements differ at t = " + test::Num(t));
+      name + ": two-thread and one-thread placements differ at t = " + test::Num(t));
   }
 }
 }
 
 int main()
 {
-  CheckPair("horse-gallop-0001.ply", "horse-gallop-0020.ply");             // 16,843 triangles: one thread
-  CheckPair("elephant-pose-reference.ply", "elephant-pose-2.ply"); // 84,638 triangles: two threads
+  for (bool stable : { false, true })
+  {
+    CheckPair("horse-gallop-0001.ply", "horse-gallop-0020.ply", stable);             // 16,843 triangles: one thread
+    CheckPair("elephant-pose-reference.ply", "elephant-pose-2.ply", stable); // 84,638 triangles: two threads
+  }
   return test::Finish("TestTreePlacement");
 }
