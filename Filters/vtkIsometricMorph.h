@@ -109,8 +109,8 @@
  * special. Edges with three or more triangles give no dual arcs, so the
  * dual graph may fall into several components: each is rooted at a fixed
  * triangle (the paper's tree: its lowest-numbered one) and placed on its
- * own; a point shared by several
- * components gets rows (or candidates) from each. Separate connected pieces
+ * own; a point shared by several components gets rows (or candidates) from
+ * each. Separate connected pieces
  * are each anchored (or their centroid moved) onto their linear path, none
  * lost. Triangles of (numerically) zero area in either pose have no normal
  * and carry no shape: they are left out of the morph, their points move
@@ -321,7 +321,7 @@ public:
   /**
    * The spanning tree of the dual graph the shape space is rebuilt along:
    * DIHEDRAL_CHANGE (default, the paper's) or STABLE (from the connectivity
-   * alone, continuous in the poses).
+   * alone, so no pose changes it).
    */
   vtkSetClampMacro(ArcWeights, int, DIHEDRAL_CHANGE, STABLE);
   vtkGetMacro(ArcWeights, int);

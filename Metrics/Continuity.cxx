@@ -43,22 +43,22 @@ ContinuityMeasure MeasureSourceContinuity(const Points& source, const Points& ta
     [&](const Points& y) { return InPlace(y, target, cells, options, t); }, source, cells, k, seeds);
 }
 
-ContinuityMeasure MeasureContinuityOf(const std::function<Points(const Points& target)>& morph,
-  const Points& target, const Triangles& cells, double k, int seeds)
+ContinuityMeasure MeasureContinuityOf(const std::function<Points(const Points& pose)>& morph,
+  const Points& pose, const Triangles& cells, double k, int seeds)
 {
-  const Points clean = morph(target);
-  const double edge = MeanEdgeLength(MeshTopology::Build(static_cast<int>(target.cols()), cells), target);
+  const Points clean = morph(pose);
+  const double edge = MeanEdgeLength(MeshTopology::Build(static_cast<int>(pose.cols()), cells), pose);
   ContinuityMeasure measure;
   for (int seed = 1; seed <= seeds; ++seed)
   {
     std::mt19937 rng(static_cast<unsigned>(seed));
     std::normal_distribution<double> normal(0.0, k * edge);
-    Points noise(3, target.cols());
+    Points noise(3, pose.cols());
     for (Eigen::Index i = 0; i < noise.size(); ++i)
     {
       noise.data()[i] = normal(rng);
     }
-    const Points change = morph(target + noise) - clean;
+    const Points change = morph(pose + noise) - clean;
     const double ratio = std::sqrt(change.squaredNorm() / noise.squaredNorm());
     if (!std::isfinite(ratio) || !change.allFinite())
     {

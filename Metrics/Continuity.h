@@ -25,10 +25,11 @@ struct ContinuityMeasure
 /// Mean edge length of x on the cells' edges.
 double MeanEdgeLength(const MeshTopology& topo, const Points& x);
 
-/// The measure over seeds 1..seeds of noise of size k on the target, for
-/// `morph`, which maps a target pose to the points compared.
-ContinuityMeasure MeasureContinuityOf(const std::function<Points(const Points& target)>& morph,
-  const Points& target, const Triangles& cells, double k, int seeds);
+/// The measure over seeds 1..seeds of noise of size k (times its mean edge
+/// length) on `pose`, for `morph`, which maps that pose, noisy or not, to
+/// the points compared.
+ContinuityMeasure MeasureContinuityOf(const std::function<Points(const Points& pose)>& morph,
+  const Points& pose, const Triangles& cells, double k, int seeds);
 
 /// The measure over seeds 1..seeds of noise of size k on the target, for
 /// the morph at t with `options`.

@@ -162,12 +162,14 @@
           DihedralChange (the paper): the minimum spanning tree weighted by
           the change of dihedral angle between the poses, which follows the
           rigid parts; noise on a pose picks another tree, so the morph jumps.
-          Stable: from the connectivity alone, continuous in the poses; with
+          Stable: from the connectivity alone, so no pose changes it; with
           LeastSquares every triangle is placed on its own, in the plane of
           its normal's SLERP and turned by the best fit of its edges to their
           directions' SLERPs, then all are stitched (a triangulated polygon
           keeps one tree, and stays exact); the Paper reconstruction takes
-          one breadth-first tree from the centre of each piece.
+          one breadth-first tree from the centre of each component of the
+          dual graph. What can still jump is a triangle that turns by nearly
+          a half turn between the poses.
         </Documentation>
       </IntVectorProperty>
       <IdTypeVectorProperty name="CandidateBudget" command="SetCandidateBudget"

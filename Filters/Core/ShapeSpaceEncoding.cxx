@@ -106,13 +106,21 @@ Vec3 ShapeSpaceSegment::FittedRootDirection(int k, double t, const ShapeSpacePoi
   double along = 0.0, across = 0.0;
   for (int j = 0; j < 3; ++j)
   {
-    const Vec3 a = UnitOr(e0[j], p), b = UnitOr(e1[j], p);
+    // A zero-length edge (its triangle's area zero in that pose) takes its
+    // direction from the other pose, not from p, which would be arbitrary.
+    const Vec3 a = UnitOr(e0[j], UnitOr(e1[j], p)), b = UnitOr(e1[j], a);
     const Vec3 d = Slerp(a, b, t, this->S0.Normals.col(g));
     // An edge turning by nearly a half turn has no stable great circle: its
     // weight fades to 0 there, continuously.
     const double w = 0.5 * (1.0 + a.dot(b));
     along += w * e[j].dot(d);
     across += w * n.dot(e[j].cross(d));
+  }
+  if (along * along + across * across < 1e-30 * (e[0].squaredNorm() + e[1].squaredNorm() + e[2].squaredNorm()))
+  {
+    // No turn is preferred (every edge reversed, or none with a weight):
+    // the root edge's own SLERP, which is exact at the poses.
+    return Slerp(this->S0.RootDirections.col(k), this->S1.RootDirections.col(k), t, this->S0.Normals.col(g));
   }
   const double angle = std::atan2(across, along);
   return std::cos(angle) * p + std::sin(angle) * n.cross(p);

@@ -2,7 +2,8 @@
 // Step 2 and 3 of the pipeline: a pose as a point of the paper's shape space
 // (root vertex position, root edge direction, every edge length, every
 // triangle's unit normal) and the interpolation between two such points
-// (positions and lengths linearly, directions by SLERP).
+// (positions and lengths linearly, normals by SLERP, root edges by SLERP or,
+// for the stable forest, by the fit of their triangle's edges).
 #ifndef imorph_ShapeSpaceEncoding_h
 #define imorph_ShapeSpaceEncoding_h
 
@@ -45,8 +46,11 @@ public:
     /// longest is another edge after noise; a root edge SLERPed on its own can
     /// run parallel to the normal, where its triangle flips; and an edge
     /// turning by nearly a half turn has no stable great circle. The fit is
-    /// continuous in both poses, and exact at them. For the stable forest,
-    /// whose roots are most triangles.
+    /// continuous in both poses, and exact at them, but where no turn is
+    /// preferred (all three edges reversed), which falls back to the root
+    /// edge's SLERP. Every build along the stable forest turns its roots so
+    /// (there most triangles are roots; with the Paper reconstruction and on
+    /// a triangulated polygon, one per component).
     FittedToEdges
   };
 

@@ -39,7 +39,9 @@ std::vector<bool> ChooseAnchors(const MeshTopology& topo, const DualTree& tree);
 ///
 /// The walk is split once for two threads: the path from a root down to the
 /// triangle whose subtree is closest to half of all triangles, then that
-/// subtree and the rest, which depend only on the path and on themselves.
+/// subtree and the rest, which depend only on the path and on themselves;
+/// or, in a forest of many small trees, no path, the trees before the root
+/// nearest half of all triangles, and the rest.
 /// Every triangle is placed from the same parent copy either way, so the
 /// soup is the same on one thread as on two.
 class TreePlacementPlan
@@ -62,7 +64,8 @@ private:
   };
   int Walk(const ShapeSpacePoint& s, Points& x, size_t begin, size_t end) const;
   std::vector<Step> Steps;
-  // Steps[0, SubtreeBegin) is the path, [SubtreeBegin, SubtreeEnd) the subtree.
+  // Steps[0, SubtreeBegin) is the path, [SubtreeBegin, SubtreeEnd) the subtree
+  // (or the first trees, after an empty path).
   size_t SubtreeBegin = 0, SubtreeEnd = 0;
 };
 }

@@ -21,8 +21,9 @@
 //    lengths at k = 0.01. ShapeSpace along the stable tree on every bundled
 //    pair at k = 0.001: at most 0.75 (measured 0.50 to 0.71; the paper's
 //    tree gives 8 to 165, a breadth-first tree of the whole mesh 0.5 to 10),
-//    and with the noise on the source instead at most 1.1 (measured 0.50 to
-//    1.03; each root turned with its longest edge in the source, 1.3 to 3.6).
+//    and its largest point move at most 0.1 mean edge lengths (0.084 on the
+//    elephant: a local jump at a sliver, whose normal's SLERP swings); with
+//    the noise on the source instead at most 1.1 (measured 0.50 to 1.03).
 // 4. The measure for each method on every bundled pair, printed.
 #include "Continuity.h"
 #include "DeformationGradient.h"
@@ -201,6 +202,7 @@ int main()
         if (k == 0.001 && v.Options.ArcWeighting == DualTree::ArcWeights::Stable)
         {
           test::CheckAtMost(m.Ratio, 0.75, what + ": output change / noise");
+          test::CheckAtMost(m.MaxPointChange, 0.1, what + ": largest point move in mean edge lengths");
           const ContinuityMeasure s = MeasureSourceContinuity(a.X, b.X, a.Cells, v.Options, k, 5);
           test::CheckAtMost(s.Ratio, 1.1, what + ", the noise on the source: output change / noise");
         }

@@ -12,18 +12,20 @@ using namespace imorph;
 
 namespace
 {
-void CheckPair(const std::string& sourceFile, const std::string& targetFile, bool stable)
+// depth: < 0 the paper's tree, else the stable forest's patches of that many levels.
+void CheckPair(const std::string& sourceFile, const std::string& targetFile, int depth)
 {
+  const bool stable = depth >= 0;
   const PlyMesh source = ReadPly(test::DataFile(sourceFile));
   const PlyMesh target = ReadPly(test::DataFile(targetFile));
   const MeshTopology topo = MeshTopology::Build(static_cast<int>(source.X.cols()), source.Cells);
   const Points x1 = AlignRigidly(target.X, source.X).Apply(target.X);
   const DualTree tree = stable
-    ? DualTree::Build(topo, source.X, x1, DualTree::ArcWeights::Stable, DualTree::StablePatchDepth)
+    ? DualTree::Build(topo, source.X, x1, DualTree::ArcWeights::Stable, depth)
     : DualTree::Build(topo, source.X, x1);
   const ShapeSpaceSegment segment(topo, tree, source.X, x1,
     stable ? ShapeSpaceSegment::RootTurn::FittedToEdges : ShapeSpaceSegment::RootTurn::Slerp);
-  const std::string name = sourceFile + (stable ? ", the stable forest" : "");
+  const std::string name = sourceFile + (stable ? ", stable patches of " + std::to_string(depth) : "");
   const TreePlacementPlan plan(topo, tree);
 
   // At t = 0 the copies are the source's points, up to round-off along the
@@ -56,10 +58,13 @@ void CheckPair(const std::string& sourceFile, const std::string& targetFile, boo
 
 int main()
 {
-  for (bool stable : { false, true })
+  // The paper's tree; the stable forest's patches of one level (every
+  // triangle a root) and of three (trees with children, where a split
+  // between trees that cut one would read copies not yet placed).
+  for (int depth : { -1, DualTree::StablePatchDepth, 3 })
   {
-    CheckPair("horse-gallop-0001.ply", "horse-gallop-0020.ply", stable);             // 16,843 triangles: one thread
-    CheckPair("elephant-pose-reference.ply", "elephant-pose-2.ply", stable); // 84,638 triangles: two threads
+    CheckPair("horse-gallop-0001.ply", "horse-gallop-0020.ply", depth);             // 16,843 triangles: one thread
+    CheckPair("elephant-pose-reference.ply", "elephant-pose-2.ply", depth); // 84,638 triangles: two threads
   }
   return test::Finish("TestTreePlacement");
 }
