@@ -24,6 +24,7 @@
 #include <cstdio>
 #include <iostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 using namespace imorph;
@@ -104,19 +105,17 @@ int main(int argc, char* argv[])
           MeasureFrame(core.Topology(), core.Source(), core.AlignedTarget(), core.Evaluate(0.5).Positions, 0.5);
         std::printf("accuracy %s %s rms_length %.4g\n", argv[1], method.c_str(), f.RelativeRmsLengthError);
       }
-      for (double k : { 0.001, 0.01, 0.05 })
+      const std::pair<const char*, decltype(&MeasureContinuity)> noisy[] = { { "continuity", &MeasureContinuity },
+        { "source_continuity", &MeasureSourceContinuity } };
+      for (const auto& [label, measure] : noisy)
       {
-        const ContinuityMeasure m = MeasureContinuity(a.X, b.X, a.Cells, options, k, 5);
-        std::printf("continuity %s %s %g ratio %.4g max_point_change %.4g worst_seed %d\n", argv[1], method.c_str(), k,
-          m.Ratio, m.MaxPointChange, m.WorstSeed);
-        std::fflush(stdout);
-      }
-      for (double k : { 0.001, 0.01, 0.05 })
-      {
-        const ContinuityMeasure m = MeasureSourceContinuity(a.X, b.X, a.Cells, options, k, 5);
-        std::printf("source_continuity %s %s %g ratio %.4g max_point_change %.4g worst_seed %d\n", argv[1],
-          method.c_str(), k, m.Ratio, m.MaxPointChange, m.WorstSeed);
-        std::fflush(stdout);
+        for (double k : { 0.001, 0.01, 0.05 })
+        {
+          const ContinuityMeasure m = measure(a.X, b.X, a.Cells, options, k, 5, 0.5);
+          std::printf("%s %s %s %g ratio %.4g max_point_change %.4g worst_seed %d\n", label, argv[1],
+            method.c_str(), k, m.Ratio, m.MaxPointChange, m.WorstSeed);
+          std::fflush(stdout);
+        }
       }
     }
   }

@@ -55,6 +55,12 @@ def read(path):
                 for r in csv.DictReader(f)]
 
 
+def measure_cells(at, mesh, method, ks):
+    """Per k, "ratio (largest move)" of the row at (mesh, method, k), or "-"."""
+    return [("%.3g (%.3g)" % (at[mesh, method, k]["ratio"], at[mesh, method, k]["max_point_change"])
+             if (mesh, method, k) in at else "-") for k in ks]
+
+
 def source_table(rows):
     """The lines of the table for noise on the source (no targets)."""
     meshes = list(dict.fromkeys(r["mesh"] for r in rows))
@@ -65,8 +71,7 @@ def source_table(rows):
              "| mesh | method | " + " | ".join("k = %g" % k for k in ks) + " |", "|---|---|" + "---|" * len(ks)]
     for mesh in meshes:
         for method, label in METHODS:
-            cells = [("%.3g (%.3g)" % (at[mesh, method, k]["ratio"], at[mesh, method, k]["max_point_change"])
-                      if (mesh, method, k) in at else "-") for k in ks]
+            cells = measure_cells(at, mesh, method, ks)
             if any(c != "-" for c in cells):
                 lines.append("| %s | %s | %s |" % (mesh, label, " | ".join(cells)))
     return lines
@@ -91,9 +96,9 @@ def section(all_rows):
         for method, label in METHODS:
             first = at.get((mesh, method, ks[0]))
             cells = ["%.3g" % float(first["rms_length"]) if first and first.get("rms_length") else "-"]
+            cells += measure_cells(at, mesh, method, ks)
             for k in ks:
                 r = at.get((mesh, method, k))
-                cells.append("%.3g (%.3g)" % (r["ratio"], r["max_point_change"]) if r else "-")
                 if r and method in ("Refined", "DeformationGradient"):
                     targets.append(("%s %s continuity ratio at k = %g" % (mesh, label, k), r["ratio"], BOUND))
                     if k == 0.01:

@@ -7,40 +7,6 @@ namespace imorph
 {
 namespace
 {
-// The dual graph in CSR form, each triangle's neighbours in index order so
-// every sweep is deterministic.
-struct DualAdjacency
-{
-  std::vector<int> Offsets;
-  std::vector<int> Neighbours;
-
-  explicit DualAdjacency(const MeshTopology& topo)
-  {
-    const int m = static_cast<int>(topo.Cells.size());
-    this->Offsets.assign(m + 1, 0);
-    for (const DualArc& a : topo.Arcs)
-    {
-      ++this->Offsets[a.TriangleA + 1];
-      ++this->Offsets[a.TriangleB + 1];
-    }
-    for (int g = 0; g < m; ++g)
-    {
-      this->Offsets[g + 1] += this->Offsets[g];
-    }
-    this->Neighbours.resize(this->Offsets[m]);
-    std::vector<int> fill(this->Offsets.begin(), this->Offsets.end() - 1);
-    for (const DualArc& a : topo.Arcs)
-    {
-      this->Neighbours[fill[a.TriangleA]++] = a.TriangleB;
-      this->Neighbours[fill[a.TriangleB]++] = a.TriangleA;
-    }
-    for (int g = 0; g < m; ++g)
-    {
-      std::sort(this->Neighbours.begin() + this->Offsets[g], this->Neighbours.begin() + this->Offsets[g + 1]);
-    }
-  }
-};
-
 // One breadth-first sweep of the component of `start`: levels and parents of
 // the triangles reached, which are listed in `reached` in the order reached
 // (so its last one is a farthest). Only the entries of the previous sweep's
@@ -55,7 +21,7 @@ struct Sweep
   {
   }
 
-  void From(const DualAdjacency& dual, int start)
+  void From(const SortedAdjacency& dual, int start)
   {
     for (int g : this->Reached)
     {
@@ -85,7 +51,13 @@ struct Sweep
 PatchForest BreadthFirstPatches(const MeshTopology& topo, int depth)
 {
   const int m = static_cast<int>(topo.Cells.size());
-  const DualAdjacency dual(topo);
+  std::vector<std::pair<int, int>> arcs;
+  arcs.reserve(topo.Arcs.size());
+  for (const DualArc& a : topo.Arcs)
+  {
+    arcs.emplace_back(a.TriangleA, a.TriangleB);
+  }
+  const SortedAdjacency dual(m, arcs);
   Sweep sweep(m);
   std::vector<char> done(m, 0);
   PatchForest forest;

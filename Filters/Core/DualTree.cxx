@@ -72,30 +72,8 @@ DualTree DualTree::Build(
     treeArcs = MinimumSpanningArcs(topo, x0, x1);
   }
 
-  // Tree adjacency in CSR form, children in arc order so the traversal is
-  // deterministic.
-  std::vector<int> degree(m + 1, 0);
-  for (const auto& [f, g] : treeArcs)
-  {
-    ++degree[f + 1];
-    ++degree[g + 1];
-  }
-  for (int g = 0; g < m; ++g)
-  {
-    degree[g + 1] += degree[g];
-  }
-  std::vector<int> adjacency(degree[m]);
-  std::vector<int> fill(degree.begin(), degree.end() - 1);
-  std::sort(treeArcs.begin(), treeArcs.end());
-  for (const auto& [s, t] : treeArcs)
-  {
-    adjacency[fill[s]++] = t;
-    adjacency[fill[t]++] = s;
-  }
-  for (int g = 0; g < m; ++g)
-  {
-    std::sort(adjacency.begin() + degree[g], adjacency.begin() + degree[g + 1]);
-  }
+  // Children in index order, so the traversal is deterministic.
+  const SortedAdjacency adjacency(m, treeArcs);
 
   DualTree tree;
   tree.TreeArcs = static_cast<int>(treeArcs.size());
@@ -123,9 +101,9 @@ DualTree DualTree::Build(
       stack.pop_back();
       tree.Order.push_back(g);
       // Push in reverse so the lowest-numbered child is visited first.
-      for (int q = degree[g + 1] - 1; q >= degree[g]; --q)
+      for (int q = adjacency.Offsets[g + 1] - 1; q >= adjacency.Offsets[g]; --q)
       {
-        const int h = adjacency[q];
+        const int h = adjacency.Neighbours[q];
         if (tree.Component[h] < 0)
         {
           tree.Component[h] = k;

@@ -78,6 +78,31 @@ MeshTopology MeshTopology::Build(int numberOfPoints, const Triangles& cells)
   return topo;
 }
 
+SortedAdjacency::SortedAdjacency(int n, const std::vector<std::pair<int, int>>& pairs)
+  : Offsets(n + 1, 0)
+{
+  for (const auto& [a, b] : pairs)
+  {
+    ++this->Offsets[a + 1];
+    ++this->Offsets[b + 1];
+  }
+  for (int i = 0; i < n; ++i)
+  {
+    this->Offsets[i + 1] += this->Offsets[i];
+  }
+  this->Neighbours.resize(this->Offsets[n]);
+  std::vector<int> fill(this->Offsets.begin(), this->Offsets.end() - 1);
+  for (const auto& [a, b] : pairs)
+  {
+    this->Neighbours[fill[a]++] = b;
+    this->Neighbours[fill[b]++] = a;
+  }
+  for (int i = 0; i < n; ++i)
+  {
+    std::sort(this->Neighbours.begin() + this->Offsets[i], this->Neighbours.begin() + this->Offsets[i + 1]);
+  }
+}
+
 std::vector<int> MeshTopology::ConnectedPieces(int& count) const
 {
   DisjointSets sets(this->NumberOfPoints);

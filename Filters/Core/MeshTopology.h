@@ -7,6 +7,8 @@
 
 #include "MeshTypes.h"
 
+#include <utility>
+
 namespace imorph
 {
 /// Union-find over indices 0..n-1 (path halving): connected pieces of the
@@ -41,6 +43,17 @@ public:
 
 private:
   std::vector<int> Parent;
+};
+
+/// Undirected pairs among n nodes in CSR form, each node's neighbours in
+/// increasing order, so that every traversal over it is deterministic.
+struct SortedAdjacency
+{
+  /// Node i's neighbours are Neighbours[Offsets[i]] to Neighbours[Offsets[i + 1] - 1].
+  std::vector<int> Offsets;
+  std::vector<int> Neighbours;
+
+  SortedAdjacency(int n, const std::vector<std::pair<int, int>>& pairs);
 };
 
 struct DualArc

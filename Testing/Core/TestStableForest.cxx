@@ -23,6 +23,20 @@ bool SameForest(const DualTree& a, const DualTree& b)
   }
   return true;
 }
+
+// The most levels any triangle lies below its tree's root.
+int DeepestLevel(const DualTree& tree)
+{
+  std::vector<int> level(tree.Parents().size(), 0);
+  int deepest = 0;
+  for (int g : tree.DepthFirstOrder())
+  {
+    const int f = tree.Parents()[g];
+    level[g] = f < 0 ? 0 : level[f] + 1;
+    deepest = std::max(deepest, level[g]);
+  }
+  return deepest;
+}
 }
 
 int main()
@@ -63,25 +77,10 @@ int main()
     "depth 1: every triangle its own root (" + std::to_string(single.NumberOfComponents()) + " roots)");
   const DualTree whole = DualTree::Build(topo, tube.Source, tube.Target, stable, 0);
   test::Check(whole.NumberOfComponents() == 1 && whole.NumberOfTreeArcs() == m - 1, "depth 0: one spanning tree");
-  std::vector<int> depthOf(m, 0);
-  int deepest = 0;
-  for (int g : whole.DepthFirstOrder())
-  {
-    const int f = whole.Parents()[g];
-    depthOf[g] = f < 0 ? 0 : depthOf[f] + 1;
-    deepest = std::max(deepest, depthOf[g]);
-  }
   // The tube is 40 rings of 48 triangles: a root at an end would be some 80
   // levels from the far end; from the centre about half of that.
-  test::CheckAtMost(deepest, 50, "depth 0: levels below the centre");
-  const DualTree patches = DualTree::Build(topo, tube.Source, tube.Target, stable, 3);
-  int deepestPatch = 0;
-  for (int g : patches.DepthFirstOrder())
-  {
-    const int f = patches.Parents()[g];
-    depthOf[g] = f < 0 ? 0 : depthOf[f] + 1;
-    deepestPatch = std::max(deepestPatch, depthOf[g]);
-  }
+  test::CheckAtMost(DeepestLevel(whole), 50, "depth 0: levels below the centre");
+  const int deepestPatch = DeepestLevel(DualTree::Build(topo, tube.Source, tube.Target, stable, 3));
   test::Check(deepestPatch == 2, "depth 3: patches of three levels (deepest " + std::to_string(deepestPatch) + ")");
 
   // 3. The stable shape-space morph ends on both poses, both reconstructions.
