@@ -9,6 +9,13 @@
 // and the same with the noise on the source (in a series of poses, each is
 // the source of a segment):
 //   source_continuity <mesh> <method> <k> ratio <r> max_point_change <c> worst_seed <s>
+// Every line then gives the mean growth of the total edge length, the noisy
+// pose's and the output's (pose_growth <g> output_growth <h>); at k = 0.05
+// with the noise on the target, the largest, the change is also split into
+// its parts odd and even in the noise (odd_ratio <o> even_ratio <v>;
+// ContinuitySplit). First, the target's RMS distance from its centroid in
+// mean edge lengths, which a uniform growth moves its points by:
+//   pose <mesh> rms_radius <R>
 //
 //   MeasureContinuity MESH SOURCE.ply TARGET.ply [METHOD...]
 // METHOD: Linear, LeastSquares, LeastSquaresStableTree (the stable forest
@@ -90,6 +97,7 @@ int main(int argc, char* argv[])
   try
   {
     const PlyMesh a = ReadPly(argv[2]), b = ReadPly(argv[3]);
+    std::printf("pose %s rms_radius %.4g\n", argv[1], RmsRadiusInEdges(b.X, b.Cells));
     for (const std::string& method : methods)
     {
       MorphOptions options;
@@ -111,9 +119,17 @@ int main(int argc, char* argv[])
       {
         for (double k : { 0.001, 0.01, 0.05 })
         {
-          const ContinuityMeasure m = measure(a.X, b.X, a.Cells, options, k, 5, 0.5);
-          std::printf("%s %s %s %g ratio %.4g max_point_change %.4g worst_seed %d\n", label, argv[1],
-            method.c_str(), k, m.Ratio, m.MaxPointChange, m.WorstSeed);
+          const bool split = k == 0.05 && measure == &MeasureContinuity;
+          const ContinuityMeasure m =
+            measure(a.X, b.X, a.Cells, options, k, 5, 0.5, split ? ContinuitySplit::Antithetic : ContinuitySplit::None);
+          std::printf("%s %s %s %g ratio %.4g max_point_change %.4g worst_seed %d pose_growth %.4g output_growth %.4g",
+            label, argv[1], method.c_str(), k, m.Ratio, m.MaxPointChange, m.WorstSeed, m.PoseLengthGrowth,
+            m.OutputLengthGrowth);
+          if (split)
+          {
+            std::printf(" odd_ratio %.4g even_ratio %.4g", m.OddRatio, m.EvenRatio);
+          }
+          std::printf("\n");
           std::fflush(stdout);
         }
       }

@@ -19,7 +19,8 @@ METHODS = [("Refined", "Refined (default)"), ("RefinedPlain", "Refined, its iter
            ("DeformationGradient", "DeformationGradient"),
            ("LeastSquares", "ShapeSpace, the paper's tree"),
            ("LeastSquaresStableTree", "ShapeSpace, the stable tree"), ("Linear", "Linear")]
-FIELDS = ["mesh", "method", "k", "ratio", "max_point_change", "worst_seed", "rms_length", "noisy"]
+FIELDS = ["mesh", "method", "k", "ratio", "max_point_change", "worst_seed", "rms_length", "noisy",
+          "pose_growth", "output_growth", "odd_ratio", "even_ratio", "rms_radius"]
 # Targets: the default and DeformationGradient at every k; the stable tree at the smallest.
 BOUND = 0.8
 MOVE_BOUND = 0.2
@@ -37,14 +38,19 @@ def measure(build, out_csv, pairs, run):
         for mesh, source, target in pairs:
             out = run([os.path.join(build, "bin", "MeasureContinuity"), mesh, source, target] +
                       [m for m, _ in METHODS], stdout=subprocess.PIPE, text=True).stdout
-            accuracy = {}
+            accuracy, radius = {}, ""
             for line in out.splitlines():
                 p = line.split()
+                if p and p[0] == "pose":
+                    radius = p[3]
                 if p and p[0] == "accuracy":
                     accuracy[p[2]] = p[4]
                 if p and p[0] in ("continuity", "source_continuity"):
-                    w.writerow([p[1], p[2], p[3], p[5], p[7], p[9], accuracy.get(p[2], ""),
-                                "source" if p[0] == "source_continuity" else "target"])
+                    v = dict(zip(p[4::2], p[5::2]))  # the "name value" pairs after the k
+                    w.writerow([p[1], p[2], p[3], v["ratio"], v["max_point_change"], v["worst_seed"],
+                                accuracy.get(p[2], ""), "source" if p[0] == "source_continuity" else "target",
+                                v.get("pose_growth", ""), v.get("output_growth", ""), v.get("odd_ratio", ""),
+                                v.get("even_ratio", ""), radius])
             f.flush()
 
 
@@ -59,6 +65,41 @@ def measure_cells(at, mesh, method, ks):
     """Per k, "ratio (largest move)" of the row at (mesh, method, k), or "-"."""
     return [("%.3g (%.3g)" % (at[mesh, method, k]["ratio"], at[mesh, method, k]["max_point_change"])
              if (mesh, method, k) in at else "-") for k in ks]
+
+
+def split_table(rows):
+    """The lines of the table of the change at the largest k split into its
+    parts odd and even in the noise, where the rows have them."""
+    split = [r for r in rows if r.get("odd_ratio")]
+    if not split:
+        return []
+    lines = ["", "At k = %g the morph is also run with the opposite noise: the part of the change odd in the noise," % split[0]["k"],
+             "(change(n) - change(-n)) / 2, is first order in it, and a jump shows there; the even part,",
+             "(change(n) + change(-n)) / 2, is second order: the response to what the noise does on average.",
+             "Noise lengthens nearly every edge (by about 2 sigma^2 / its length): the noisy target's total edge",
+             "length grows by G. A morph that keeps to the interpolated lengths grows by G / 2 at t = 0.5, while half",
+             "the noise, as the linear blend takes it, gives only G / 4. The rest, G / 4, taken as a uniform",
+             "growth, moves the points by G R / 4 (R: the target's RMS distance from its centroid in mean edge",
+             "lengths), which over the noise's RMS is the estimate G R / (4 sqrt(3) k) of the even part. Worst seed",
+             "of 1 to 5 for each part; growths the mean over the seeds.", "",
+             "| mesh | method | ratio | odd part | even part | growth: output / target's | estimate of the even part |",
+             "|---|---|---|---|---|---|---|"]
+    for r in split:
+        label = dict(METHODS).get(r["method"], r["method"])
+        g, h, radius = float(r["pose_growth"]), float(r["output_growth"]), float(r["rms_radius"])
+        lines.append("| %s | %s | %.3g | %.3g | %.3g | %.3g / %.3g | %.3g |" % (
+            r["mesh"], label, r["ratio"], float(r["odd_ratio"]), float(r["even_ratio"]), h, g,
+            g * radius / (4 * 3 ** 0.5 * r["k"])))
+    lines += ["", "Every refined row grows by half the target's growth, as the interpolated lengths do; the linear",
+              "blend by a quarter. The estimate is close to the even part on the hand, the cactus and the",
+              "elephant; on the horse and the camel the even part is the smaller, their growth less uniform than",
+              "a similarity. On the elephant, where the default's and DeformationGradient's ratios exceed 0.8, their",
+              "odd parts stay near the linear blend's 0.5: no jump, but the growth the noise gave the target's",
+              "metric, which a morph keeping to that metric must follow. The bound of 0.8 at k = 0.05 is then a",
+              "bound on the mesh's size in edge lengths, not on continuity. The camel's default exceeds it in both",
+              "parts: its odd part is the largest of the default's, a first-order response stronger than the",
+              "blend's. The paper's tree, which jumps, has an odd part well above the blend's on every pair.", ""]
+    return lines
 
 
 def source_table(rows):
@@ -134,6 +175,7 @@ def section(all_rows):
               "iterations, moves toward that sensitivity. 30 plain iterations are the accuracy the default must",
               "reach (the convergence targets); where they already miss a continuity bound (the elephant and the",
               "camel at k = 0.05, the camel's largest move at k = 0.01), this energy cannot meet both."]
+    lines += split_table(rows)
     sources = [r for r in all_rows if r["noisy"] == "source"]
     if sources:
         lines += source_table(sources)

@@ -30,25 +30,44 @@ double MeanEdgeLength(const MeshTopology& topo, const Points& x)
 }
 
 ContinuityMeasure MeasureContinuity(const Points& source, const Points& target, const Triangles& cells,
-  const MorphOptions& options, double k, int seeds, double t)
+  const MorphOptions& options, double k, int seeds, double t, ContinuitySplit split)
 {
   return MeasureContinuityOf(
-    [&](const Points& y) { return InPlace(source, y, cells, options, t); }, target, cells, k, seeds);
+    [&](const Points& y) { return InPlace(source, y, cells, options, t); }, target, cells, k, seeds, split);
 }
 
 ContinuityMeasure MeasureSourceContinuity(const Points& source, const Points& target, const Triangles& cells,
-  const MorphOptions& options, double k, int seeds, double t)
+  const MorphOptions& options, double k, int seeds, double t, ContinuitySplit split)
 {
   return MeasureContinuityOf(
-    [&](const Points& y) { return InPlace(y, target, cells, options, t); }, source, cells, k, seeds);
+    [&](const Points& y) { return InPlace(y, target, cells, options, t); }, source, cells, k, seeds, split);
+}
+
+double RmsRadiusInEdges(const Points& x, const Triangles& cells)
+{
+  const double edge = MeanEdgeLength(MeshTopology::Build(static_cast<int>(x.cols()), cells), x);
+  if (x.cols() == 0 || !(edge > 0.0))
+  {
+    return 0.0;
+  }
+  const Points centred = x.colwise() - x.rowwise().mean();
+  return std::sqrt(centred.squaredNorm() / static_cast<double>(x.cols())) / edge;
 }
 
 ContinuityMeasure MeasureContinuityOf(const std::function<Points(const Points& pose)>& morph,
-  const Points& pose, const Triangles& cells, double k, int seeds)
+  const Points& pose, const Triangles& cells, double k, int seeds, ContinuitySplit split)
 {
   const Points clean = morph(pose);
-  const double edge = MeanEdgeLength(MeshTopology::Build(static_cast<int>(pose.cols()), cells), pose);
+  const MeshTopology topo = MeshTopology::Build(static_cast<int>(pose.cols()), cells);
+  const double edge = MeanEdgeLength(topo, pose);
+  const auto totalLength = [&](const Points& x) { return topo.Edges.empty() ? 0.0 : EdgeLengths(topo, x).sum(); };
+  const double poseLength = totalLength(pose), cleanLength = totalLength(clean);
+  const auto growth = [](double grown, double base) { return base > 0.0 ? grown / base - 1.0 : 0.0; };
   ContinuityMeasure measure;
+  if (split == ContinuitySplit::Antithetic)
+  {
+    measure.OddRatio = measure.EvenRatio = 0.0;
+  }
   for (int seed = 1; seed <= seeds; ++seed)
   {
     std::mt19937 rng(static_cast<unsigned>(seed));
@@ -58,9 +77,15 @@ ContinuityMeasure MeasureContinuityOf(const std::function<Points(const Points& p
     {
       noise.data()[i] = normal(rng);
     }
-    const Points change = morph(pose + noise) - clean;
+    const Points noisy = morph(pose + noise);
+    const Points change = noisy - clean;
     const double ratio = std::sqrt(change.squaredNorm() / noise.squaredNorm());
-    if (!std::isfinite(ratio) || !change.allFinite())
+    Points opposite; // the change for the opposite noise, when split
+    if (split == ContinuitySplit::Antithetic)
+    {
+      opposite = morph(pose - noise) - clean;
+    }
+    if (!std::isfinite(ratio) || !change.allFinite() || !opposite.allFinite())
     {
       // A failed frame is no continuity: it must not read as a small change.
       measure.Ratio = measure.MaxPointChange = std::numeric_limits<double>::infinity();
@@ -73,6 +98,14 @@ ContinuityMeasure MeasureContinuityOf(const std::function<Points(const Points& p
       measure.WorstSeed = seed;
     }
     measure.MaxPointChange = std::max(measure.MaxPointChange, change.colwise().norm().maxCoeff() / edge);
+    measure.PoseLengthGrowth += growth(totalLength(pose + noise), poseLength) / seeds;
+    measure.OutputLengthGrowth += growth(totalLength(noisy), cleanLength) / seeds;
+    if (split == ContinuitySplit::Antithetic)
+    {
+      const double rms = std::sqrt(noise.squaredNorm());
+      measure.OddRatio = std::max(measure.OddRatio, 0.5 * std::sqrt((change - opposite).squaredNorm()) / rms);
+      measure.EvenRatio = std::max(measure.EvenRatio, 0.5 * std::sqrt((change + opposite).squaredNorm()) / rms);
+    }
   }
   return measure;
 }

@@ -24,11 +24,20 @@
 //    and its largest point move at most 0.1 mean edge lengths (0.084 on the
 //    elephant: a local jump at a sliver, whose normal's SLERP swings); with
 //    the noise on the source instead at most 1.1 (measured 0.50 to 1.03).
+//    At k = 0.05 the change is split into its parts odd and even in the
+//    noise (ContinuitySplit): for the default and DeformationGradient on
+//    every bundled pair the odd part, first order, at most 0.65 (measured
+//    0.50 to 0.60), where their ratios reach 1.25 on the elephant: what
+//    exceeds 0.8 there is the even part, the growth the noise gives the
+//    target's lengths. The paper's tree, which jumps, has an odd part above
+//    2 on the horse and the elephant; the linear blend exactly 0.5 and no
+//    even part.
 // 4. The measure for each method on every bundled pair, printed.
 #include "Continuity.h"
 #include "DeformationGradient.h"
 #include "TestHelpers.h"
 
+#include <cmath>
 #include <cstdio>
 
 using namespace imorph;
@@ -188,8 +197,14 @@ int main()
       std::printf("| %s | %s |", p.Name, v.Name);
       for (double k : { 0.001, 0.01, 0.05 })
       {
-        const ContinuityMeasure m = MeasureContinuity(a.X, b.X, a.Cells, v.Options, k, 5);
-        std::printf(" %.3g (%.3g) |", m.Ratio, m.MaxPointChange);
+        const ContinuityMeasure m = MeasureContinuity(a.X, b.X, a.Cells, v.Options, k, 5, 0.5,
+          k == 0.05 ? ContinuitySplit::Antithetic : ContinuitySplit::None);
+        std::printf(" %.3g (%.3g)", m.Ratio, m.MaxPointChange);
+        if (k == 0.05)
+        {
+          std::printf(" odd %.3g even %.3g", m.OddRatio, m.EvenRatio);
+        }
+        std::printf(" |");
         const bool asserted = k < 0.05 &&
           ((p.Asserted && v.Options.MorphMethod == Method::Refined) ||
             v.Options.MorphMethod == Method::DeformationGradient);
@@ -209,6 +224,25 @@ int main()
         if (asserted && k == 0.01)
         {
           test::CheckAtMost(m.MaxPointChange, 0.2, what + ": largest point move in mean edge lengths");
+        }
+        if (k == 0.05 && (v.Options.MorphMethod == Method::Refined || v.Options.MorphMethod == Method::DeformationGradient))
+        {
+          // Where the ratio exceeds 0.8 at this k, the first-order part stays
+          // near the linear blend's 0.5: the excess is the even part.
+          test::CheckAtMost(m.OddRatio, 0.65, what + ": the change's part odd in the noise / noise");
+        }
+        if (k == 0.05 && v.Options.MorphMethod == Method::Linear)
+        {
+          // The blend is linear in the noise but for the rigid alignment.
+          test::CheckAtMost(std::abs(m.OddRatio - 0.5), 1e-3, what + ": |odd part / noise - 0.5|");
+          test::CheckAtMost(m.EvenRatio, 1e-3, what + ": even part / noise");
+        }
+        if (k == 0.05 && v.Options.MorphMethod == Method::ShapeSpace &&
+          v.Options.ArcWeighting != DualTree::ArcWeights::Stable && p.Asserted)
+        {
+          // The split sees a jump: the paper's tree jumps at first order.
+          test::Check(m.OddRatio > 2.0, what + ": the part odd in the noise shows the paper tree's jump (" +
+              test::Num(m.OddRatio) + " / noise)");
         }
       }
       std::printf("\n");
