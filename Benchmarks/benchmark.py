@@ -380,14 +380,15 @@ def middle_frame_section(rows, real):
                     fmt(r["q_ratio"], 4), fmt(1000 * r["setup_s"]), fmt(1000 * r["frame_s"])))
     lines += ["", "Its error varies less with t than the default's (whose error peaks near t = 0.4, where the",
               "gradient's frame is furthest from isometric), so Q/Q* is lower at the same error at t = 0.5; and a",
-              "frame costs less than half the default's. But the more isometric a frame, the less continuous the",
+              "frame costs half to three quarters of the default's. But the more isometric a frame, the less continuous the",
               "morph is in the poses (the continuity section): it follows the noise of the interpolated lengths",
               "further, where the surface is nearly flat. The refinement's own convergence shows the same (the",
               "plain iteration's rows in the continuity section, and `MeasureContinuity MESH SOURCE TARGET",
               "Refined:300:0:0` for 300 of them). No setting measured met both the",
               "accuracy target (the default's error at most plain N = 30's) and the continuity targets on the",
               "camel: N = 3 from a middle frame of 8 keeps the camel's largest move at k = 0.01 under 0.2 and the",
-              "horse's Q/Q* under 1.015, but its error at t = 0.5 exceeds plain N = 30's on the horse and the camel.",
+              "horse's Q/Q* under 1.015, but its error at t = 0.5 exceeds plain N = 30's on the horse, the camel and",
+              "the cactus.",
               "Hence off by default: a choice for accuracy at speed, where the poses are clean."]
     return lines
 

@@ -30,8 +30,8 @@ struct RefinementOptions
   int Iterations = 10;
   /// Iterations of the middle frame at set-up, for frames to start from it
   /// (MiddleFrameStart); 0: frames start from the deformation gradient's
-  /// frame. 12 with 4 a frame: more accurate than the default at every t
-  /// measured, at less than half its time a frame, but less continuous in
+  /// frame. 12 with 4 a frame: more accurate than the default at t = 0.25
+  /// and 0.5, at half to three quarters of its time a frame, but less continuous in
   /// the poses (a more isometric frame follows the noise of the lengths
   /// further; the benchmark report).
   int MiddleIterations = 0;
