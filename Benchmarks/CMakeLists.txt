@@ -27,3 +27,9 @@ endif ()
 add_executable(MeasureContinuity MeasureContinuity.cxx)
 target_link_libraries(MeasureContinuity PRIVATE IsometricMorphCore IsometricMorphMetrics)
 target_include_directories(MeasureContinuity PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Core") # PlyMesh.h
+
+# Where a morph's Q - Q* comes from: its edges' excess, and how much of it
+# lies near the places where the poses are far from isometric.
+add_executable(IsometryExcess IsometryExcess.cxx)
+target_link_libraries(IsometryExcess PRIVATE IsometricMorphCore)
+target_include_directories(IsometryExcess PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Core") # PlyMesh.h
