@@ -31,5 +31,5 @@ target_include_directories(MeasureContinuity PRIVATE "${PROJECT_SOURCE_DIR}/Test
 # Where a morph's Q - Q* comes from: its edges' excess, and how much of it
 # lies near the places where the poses are far from isometric.
 add_executable(IsometryExcess IsometryExcess.cxx)
-target_link_libraries(IsometryExcess PRIVATE IsometricMorphCore)
+target_link_libraries(IsometryExcess PRIVATE IsometricMorphCore IsometricMorphMetrics)
 target_include_directories(IsometryExcess PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Core") # PlyMesh.h

@@ -8,12 +8,14 @@
 // length changes by more than a factor of 3 between them (within 3, 10 and
 // 20 edges of one, with the share of the points that lie there):
 //   excess <mesh> q_ratio <r> top_0.1% <a> top_1% <b> top_10% <c>
-//   distorted <mesh> triangles <d> within <h> excess <e> points <p> (for h = 3, 10, 20)
+//   nonisometric <mesh> triangles <d> within <h> excess <e> points <p> (for h = 3, 10, 20)
+// A frame that fails (not finite) prints q_ratio inf and exits with 1.
 //
 //   IsometryExcess MESH SOURCE.ply TARGET.ply [ITERATIONS HISTORY]
 // The default morph (Refined), or with ITERATIONS a frame and Anderson
 // HISTORY (0: plain iterations).
 #include "IsometricMorphCore.h"
+#include "MorphMetrics.h"
 #include "PlyMesh.h"
 #include "PoseGeometry.h"
 
@@ -23,6 +25,8 @@
 #include <deque>
 #include <functional>
 #include <iostream>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 using namespace imorph;
@@ -80,16 +84,35 @@ int main(int argc, char* argv[])
     options.MorphMethod = Method::Refined;
     if (argc == 6)
     {
-      options.Refinement.Iterations = std::atoi(argv[4]);
-      options.Refinement.AccelerationHistory = std::atoi(argv[5]);
+      try
+      {
+        options.Refinement.Iterations = std::stoi(argv[4]);
+        options.Refinement.AccelerationHistory = std::stoi(argv[5]);
+      }
+      catch (const std::logic_error&)
+      {
+        std::cerr << "IsometryExcess: ITERATIONS and HISTORY must be integers, got " << argv[4] << " and "
+                  << argv[5] << "\n";
+        return 2;
+      }
     }
     IsometricMorphCore core;
     core.Setup(a.X, b.X, a.Cells, options);
     const MeshTopology& topo = core.Topology();
-    std::vector<Eigen::VectorXd> lengths;
+    std::vector<Points> frames;
     for (int k = 0; k <= 10; ++k)
     {
-      lengths.push_back(EdgeLengths(topo, core.Evaluate(k / 10.0).Positions));
+      frames.push_back(core.Evaluate(k / 10.0).Positions);
+      if (!frames.back().allFinite())
+      {
+        std::printf("excess %s q_ratio inf (the frame at t = %g is not finite)\n", argv[1], k / 10.0);
+        return 1;
+      }
+    }
+    std::vector<Eigen::VectorXd> lengths;
+    for (const Points& x : frames)
+    {
+      lengths.push_back(EdgeLengths(topo, x));
     }
     const int edges = static_cast<int>(topo.Edges.size());
     std::vector<double> excess(edges, 0.0);
@@ -107,9 +130,10 @@ int main(int argc, char* argv[])
       qStar += direct;
     }
     const double total = q - qStar;
+    const double ratio = IsometryRatio(topo, frames); // as the benchmark's q_ratio
     if (!(total > 0.0))
     {
-      std::printf("excess %s q_ratio %.5g (no excess)\n", argv[1], qStar > 0.0 ? q / qStar : 1.0);
+      std::printf("excess %s q_ratio %.5g (no excess)\n", argv[1], ratio);
       return 0;
     }
     std::vector<double> sorted = excess;
@@ -123,14 +147,14 @@ int main(int argc, char* argv[])
       }
       return s / total;
     };
-    std::printf("excess %s q_ratio %.5g top_0.1%% %.3f top_1%% %.3f top_10%% %.3f\n", argv[1], q / qStar,
+    std::printf("excess %s q_ratio %.5g top_0.1%% %.3f top_1%% %.3f top_10%% %.3f\n", argv[1], ratio,
       topShare(0.001), topShare(0.01), topShare(0.1));
 
     // The places where the poses are far from isometric, in the pose pair
     // itself (the source and the aligned target, as the morph sees them).
     const Eigen::VectorXd l0 = EdgeLengths(topo, core.Source()), l1 = EdgeLengths(topo, core.AlignedTarget());
     std::vector<int> seeds;
-    int distorted = 0;
+    int distorted = 0; // triangles far from isometric
     for (size_t g = 0; g < topo.Cells.size(); ++g)
     {
       bool far = false;
@@ -151,13 +175,15 @@ int main(int argc, char* argv[])
       double near = 0.0;
       for (int e = 0; e < edges; ++e)
       {
-        const int h = hops[topo.Edges[e][0]];
+        // An edge is as near as the nearer of its points.
+        const int h0 = hops[topo.Edges[e][0]], h1 = hops[topo.Edges[e][1]];
+        const int h = h0 < 0 ? h1 : h1 < 0 ? h0 : std::min(h0, h1);
         near += h >= 0 && h <= within ? excess[e] : 0.0;
       }
       const double points = static_cast<double>(std::count_if(
                               hops.begin(), hops.end(), [&](int h) { return h >= 0 && h <= within; })) /
         std::max(1, topo.NumberOfPoints);
-      std::printf("distorted %s triangles %d within %d excess %.3f points %.3f\n", argv[1], distorted, within,
+      std::printf("nonisometric %s triangles %d within %d excess %.3f points %.3f\n", argv[1], distorted, within,
         near / total, points);
     }
   }

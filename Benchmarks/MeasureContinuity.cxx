@@ -113,13 +113,19 @@ int main(int argc, char* argv[])
           MeasureFrame(core.Topology(), core.Source(), core.AlignedTarget(), core.Evaluate(0.5).Positions, 0.5);
         std::printf("accuracy %s %s rms_length %.4g\n", argv[1], method.c_str(), f.RelativeRmsLengthError);
       }
-      const std::pair<const char*, decltype(&MeasureContinuity)> noisy[] = { { "continuity", &MeasureContinuity },
-        { "source_continuity", &MeasureSourceContinuity } };
-      for (const auto& [label, measure] : noisy)
+      struct Noisy
+      {
+        const char* Label;
+        decltype(&MeasureContinuity) Measure;
+        bool SplitLargest; // the change at the largest k split in its odd and even parts
+      };
+      const Noisy noisy[] = { { "continuity", &MeasureContinuity, true },
+        { "source_continuity", &MeasureSourceContinuity, false } };
+      for (const auto& [label, measure, splitLargest] : noisy)
       {
         for (double k : { 0.001, 0.01, 0.05 })
         {
-          const bool split = k == 0.05 && measure == &MeasureContinuity;
+          const bool split = splitLargest && k == 0.05;
           const ContinuityMeasure m =
             measure(a.X, b.X, a.Cells, options, k, 5, 0.5, split ? ContinuitySplit::Antithetic : ContinuitySplit::None);
           std::printf("%s %s %s %g ratio %.4g max_point_change %.4g worst_seed %d pose_growth %.4g output_growth %.4g",

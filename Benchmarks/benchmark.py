@@ -380,7 +380,7 @@ def middle_frame_section(rows, real):
                     fmt(r["q_ratio"], 4), fmt(1000 * r["setup_s"]), fmt(1000 * r["frame_s"])))
     lines += ["", "Its error varies less with t than the default's (whose error peaks near t = 0.4, where the",
               "gradient's frame is furthest from isometric), so Q/Q* is lower at the same error at t = 0.5; and a",
-              "frame costs half to three quarters of the default's. But the more isometric a frame, the less continuous the",
+              "frame of N = 4 from a middle frame of 12 costs about half to three quarters of the default's. But the more isometric a frame, the less continuous the",
               "morph is in the poses (the continuity section): it follows the noise of the interpolated lengths",
               "further, where the surface is nearly flat. The refinement's own convergence shows the same (the",
               "plain iteration's rows in the continuity section, and `MeasureContinuity MESH SOURCE TARGET",

@@ -47,10 +47,11 @@ def measure(build, out_csv, pairs, run):
                     accuracy[p[2]] = p[4]
                 if p and p[0] in ("continuity", "source_continuity"):
                     v = dict(zip(p[4::2], p[5::2]))  # the "name value" pairs after the k
+                    target = p[0] == "continuity"
                     w.writerow([p[1], p[2], p[3], v["ratio"], v["max_point_change"], v["worst_seed"],
-                                accuracy.get(p[2], ""), "source" if p[0] == "source_continuity" else "target",
+                                accuracy.get(p[2], ""), "target" if target else "source",
                                 v.get("pose_growth", ""), v.get("output_growth", ""), v.get("odd_ratio", ""),
-                                v.get("even_ratio", ""), radius])
+                                v.get("even_ratio", ""), radius if target else ""])
             f.flush()
 
 
@@ -70,7 +71,7 @@ def measure_cells(at, mesh, method, ks):
 def split_table(rows):
     """The lines of the table of the change at the largest k split into its
     parts odd and even in the noise, where the rows have them."""
-    split = [r for r in rows if r.get("odd_ratio")]
+    split = [r for r in rows if r.get("odd_ratio") and r.get("rms_radius")]
     if not split:
         return []
     lines = ["", "At k = %g the morph is also run with the opposite noise: the part of the change odd in the noise," % split[0]["k"],
@@ -80,8 +81,9 @@ def split_table(rows):
              "length grows by G. A morph that keeps to the interpolated lengths grows by G / 2 at t = 0.5, while half",
              "the noise, as the linear blend takes it, gives only G / 4. The rest, G / 4, taken as a uniform",
              "growth, moves the points by G R / 4 (R: the target's RMS distance from its centroid in mean edge",
-             "lengths), which over the noise's RMS is the estimate G R / (4 sqrt(3) k) of the even part. Worst seed",
-             "of 1 to 5 for each part; growths the mean over the seeds.", "",
+             "lengths), which over the noise's RMS is the estimate G R / (4 sqrt(3) k) of the even part: high where",
+             "the odd part exceeds 0.5 and so carries more of the growth, or where the growth is not uniform.",
+             "Worst seed of 1 to 5 for each part; growths the mean over the seeds.", "",
              "| mesh | method | ratio | odd part | even part | growth: output / target's | estimate of the even part |",
              "|---|---|---|---|---|---|---|"]
     for r in split:
@@ -90,15 +92,14 @@ def split_table(rows):
         lines.append("| %s | %s | %.3g | %.3g | %.3g | %.3g / %.3g | %.3g |" % (
             r["mesh"], label, r["ratio"], float(r["odd_ratio"]), float(r["even_ratio"]), h, g,
             g * radius / (4 * 3 ** 0.5 * r["k"])))
-    lines += ["", "Every refined row grows by half the target's growth, as the interpolated lengths do; the linear",
-              "blend by a quarter. The estimate is close to the even part on the hand, the cactus and the",
-              "elephant; on the horse and the camel the even part is the smaller, their growth less uniform than",
-              "a similarity. On the elephant, where the default's and DeformationGradient's ratios exceed 0.8, their",
-              "odd parts stay near the linear blend's 0.5: no jump, but the growth the noise gave the target's",
-              "metric, which a morph keeping to that metric must follow. The bound of 0.8 at k = 0.05 is then a",
-              "bound on the mesh's size in edge lengths, not on continuity. The camel's default exceeds it in both",
-              "parts: its odd part is the largest of the default's, a first-order response stronger than the",
-              "blend's. The paper's tree, which jumps, has an odd part well above the blend's on every pair.", ""]
+    lines += ["", "The refined rows grow by about half the target's growth, as the interpolated lengths do;",
+              "DeformationGradient by about a third, the linear blend by a little more than a quarter. Where a",
+              "ratio of the default or DeformationGradient exceeds 0.8 with an odd part near the linear blend's",
+              "0.5, the morph does not jump: what exceeds is its response to the growth the noise gave the",
+              "target's metric, which a morph keeping to that metric must follow, and which moves the points",
+              "further the more edge lengths the mesh spans. Where the odd part is well above 0.5, the first-order",
+              "response itself is stronger than the blend's. The paper's tree, which jumps, has an odd part well",
+              "above the blend's on every pair.", ""]
     return lines
 
 

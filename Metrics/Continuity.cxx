@@ -7,6 +7,8 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 namespace imorph
 {
@@ -57,6 +59,10 @@ double RmsRadiusInEdges(const Points& x, const Triangles& cells)
 ContinuityMeasure MeasureContinuityOf(const std::function<Points(const Points& pose)>& morph,
   const Points& pose, const Triangles& cells, double k, int seeds, ContinuitySplit split)
 {
+  if (seeds < 1)
+  {
+    throw std::invalid_argument("MeasureContinuityOf: at least one seed is needed, got " + std::to_string(seeds));
+  }
   const Points clean = morph(pose);
   const MeshTopology topo = MeshTopology::Build(static_cast<int>(pose.cols()), cells);
   const double edge = MeanEdgeLength(topo, pose);
@@ -88,7 +94,13 @@ ContinuityMeasure MeasureContinuityOf(const std::function<Points(const Points& p
     if (!std::isfinite(ratio) || !change.allFinite() || !opposite.allFinite())
     {
       // A failed frame is no continuity: it must not read as a small change.
-      measure.Ratio = measure.MaxPointChange = std::numeric_limits<double>::infinity();
+      const double failed = std::numeric_limits<double>::infinity();
+      measure.Ratio = measure.MaxPointChange = failed;
+      measure.PoseLengthGrowth = measure.OutputLengthGrowth = failed;
+      if (split == ContinuitySplit::Antithetic)
+      {
+        measure.OddRatio = measure.EvenRatio = failed;
+      }
       measure.WorstSeed = seed;
       return measure;
     }
@@ -102,9 +114,9 @@ ContinuityMeasure MeasureContinuityOf(const std::function<Points(const Points& p
     measure.OutputLengthGrowth += growth(totalLength(noisy), cleanLength) / seeds;
     if (split == ContinuitySplit::Antithetic)
     {
-      const double rms = std::sqrt(noise.squaredNorm());
-      measure.OddRatio = std::max(measure.OddRatio, 0.5 * std::sqrt((change - opposite).squaredNorm()) / rms);
-      measure.EvenRatio = std::max(measure.EvenRatio, 0.5 * std::sqrt((change + opposite).squaredNorm()) / rms);
+      const double noiseNorm = std::sqrt(noise.squaredNorm());
+      measure.OddRatio = std::max(measure.OddRatio, 0.5 * std::sqrt((change - opposite).squaredNorm()) / noiseNorm);
+      measure.EvenRatio = std::max(measure.EvenRatio, 0.5 * std::sqrt((change + opposite).squaredNorm()) / noiseNorm);
     }
   }
   return measure;

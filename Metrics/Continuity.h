@@ -45,7 +45,8 @@ double MeanEdgeLength(const MeshTopology& topo, const Points& x);
 
 /// The measure over seeds 1..seeds of noise of size k (times its mean edge
 /// length) on `pose`, for `morph`, which maps that pose, noisy or not, to
-/// the points compared.
+/// the points compared. Every figure is infinite when a frame fails (not
+/// finite); fewer than one seed throws std::invalid_argument.
 ContinuityMeasure MeasureContinuityOf(const std::function<Points(const Points& pose)>& morph,
   const Points& pose, const Triangles& cells, double k, int seeds, ContinuitySplit split = ContinuitySplit::None);
 

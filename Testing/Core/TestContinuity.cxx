@@ -27,11 +27,11 @@
 //    At k = 0.05 the change is split into its parts odd and even in the
 //    noise (ContinuitySplit): for the default and DeformationGradient on
 //    every bundled pair the odd part, first order, at most 0.65 (measured
-//    0.50 to 0.60), where their ratios reach 1.25 on the elephant: what
-//    exceeds 0.8 there is the even part, the growth the noise gives the
-//    target's lengths. The paper's tree, which jumps, has an odd part above
-//    2 on the horse and the elephant; the linear blend exactly 0.5 and no
-//    even part.
+//    0.50 to 0.60), though the default's ratio reaches 1.25 on the
+//    elephant: the rest is the even part, the response to the growth the
+//    noise gives the target's lengths. A failed frame fails it (infinite).
+//    The paper's tree, which jumps, has an odd part above 2 on the horse and
+//    the elephant; the linear blend exactly 0.5 and no even part.
 // 4. The measure for each method on every bundled pair, printed.
 #include "Continuity.h"
 #include "DeformationGradient.h"
@@ -163,6 +163,19 @@ int main()
     twisted.Ratio, twisted.MaxPointChange);
   test::CheckAtMost(twisted.Ratio, 3.0, "twisted strip, DeformationGradient, k = 0.001: output change / noise");
   test::CheckAtMost(twisted.MaxPointChange, 0.05, "twisted strip, DeformationGradient, k = 0.001: largest point move");
+
+  // A frame that fails is no continuity: every figure of the measure,
+  // the split's parts with it, must read as infinite, never as small.
+  {
+    const auto failsWithNoise = [&](const Points& target) {
+      return Points(target == strip.Target ? Points(target) : Points::Constant(3, target.cols(), NAN));
+    };
+    const ContinuityMeasure failed =
+      MeasureContinuityOf(failsWithNoise, strip.Target, strip.Cells, 0.05, 5, ContinuitySplit::Antithetic);
+    test::Check(std::isinf(failed.Ratio) && std::isinf(failed.MaxPointChange) && std::isinf(failed.OddRatio) &&
+        std::isinf(failed.EvenRatio) && std::isinf(failed.OutputLengthGrowth),
+      "a morph failing under noise: ratio, largest move, odd and even parts and growth infinite");
+  }
 
   // 2. The sliver (quality 0.01), under noise of 0.01 edge lengths: its own
   // rotation moves the classical frame by 1.3 times the noise; pooled, the
