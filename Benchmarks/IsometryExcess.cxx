@@ -109,28 +109,15 @@ int main(int argc, char* argv[])
         return 1;
       }
     }
-    std::vector<Eigen::VectorXd> lengths;
-    for (const Points& x : frames)
-    {
-      lengths.push_back(EdgeLengths(topo, x));
-    }
+    const EdgeLengthPaths paths = LengthPaths(topo, frames);
     const int edges = static_cast<int>(topo.Edges.size());
-    std::vector<double> excess(edges, 0.0);
-    double q = 0.0, qStar = 0.0;
+    std::vector<double> excess(edges);
     for (int e = 0; e < edges; ++e)
     {
-      double path = 0.0;
-      for (size_t k = 1; k < lengths.size(); ++k)
-      {
-        path += std::abs(lengths[k][e] - lengths[k - 1][e]);
-      }
-      const double direct = std::abs(lengths.back()[e] - lengths.front()[e]);
-      excess[e] = path - direct;
-      q += path;
-      qStar += direct;
+      excess[e] = paths.Path[e] - paths.Direct[e];
     }
-    const double total = q - qStar;
-    const double ratio = IsometryRatio(topo, frames); // as the benchmark's q_ratio
+    const double total = paths.Path.sum() - paths.Direct.sum();
+    const double ratio = IsometryRatio(paths); // the benchmark's q_ratio
     if (!(total > 0.0))
     {
       std::printf("excess %s q_ratio %.5g (no excess)\n", argv[1], ratio);

@@ -66,7 +66,7 @@ ContinuityMeasure MeasureContinuityOf(const std::function<Points(const Points& p
   const Points clean = morph(pose);
   const MeshTopology topo = MeshTopology::Build(static_cast<int>(pose.cols()), cells);
   const double edge = MeanEdgeLength(topo, pose);
-  const auto totalLength = [&](const Points& x) { return topo.Edges.empty() ? 0.0 : EdgeLengths(topo, x).sum(); };
+  const auto totalLength = [&](const Points& x) { return EdgeLengths(topo, x).sum(); };
   const double poseLength = totalLength(pose), cleanLength = totalLength(clean);
   const auto growth = [](double grown, double base) { return base > 0.0 ? grown / base - 1.0 : 0.0; };
   ContinuityMeasure measure;
@@ -85,7 +85,8 @@ ContinuityMeasure MeasureContinuityOf(const std::function<Points(const Points& p
     }
     const Points noisy = morph(pose + noise);
     const Points change = noisy - clean;
-    const double ratio = std::sqrt(change.squaredNorm() / noise.squaredNorm());
+    const double noiseNorm = std::sqrt(noise.squaredNorm());
+    const double ratio = std::sqrt(change.squaredNorm()) / noiseNorm;
     Points opposite; // the change for the opposite noise, when split
     if (split == ContinuitySplit::Antithetic)
     {
@@ -114,7 +115,6 @@ ContinuityMeasure MeasureContinuityOf(const std::function<Points(const Points& p
     measure.OutputLengthGrowth += growth(totalLength(noisy), cleanLength) / seeds;
     if (split == ContinuitySplit::Antithetic)
     {
-      const double noiseNorm = std::sqrt(noise.squaredNorm());
       measure.OddRatio = std::max(measure.OddRatio, 0.5 * std::sqrt((change - opposite).squaredNorm()) / noiseNorm);
       measure.EvenRatio = std::max(measure.EvenRatio, 0.5 * std::sqrt((change + opposite).squaredNorm()) / noiseNorm);
     }

@@ -104,24 +104,34 @@ FrameMetrics MeasureFrame(
   return fm;
 }
 
-double IsometryRatio(const MeshTopology& topo, const std::vector<Points>& frames)
+EdgeLengthPaths LengthPaths(const MeshTopology& topo, const std::vector<Points>& frames)
 {
+  EdgeLengthPaths paths;
+  paths.Path = paths.Direct = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(topo.Edges.size()));
   if (frames.size() < 2)
   {
-    return 1.0;
+    return paths;
   }
-  std::vector<Eigen::VectorXd> l;
-  l.reserve(frames.size());
-  for (const Points& f : frames)
+  const Eigen::VectorXd first = EdgeLengths(topo, frames.front());
+  Eigen::VectorXd previous = first;
+  for (size_t i = 1; i < frames.size(); ++i)
   {
-    l.push_back(EdgeLengths(topo, f));
+    Eigen::VectorXd l = EdgeLengths(topo, frames[i]);
+    paths.Path += (l - previous).cwiseAbs();
+    previous.swap(l);
   }
-  double q = 0.0;
-  for (size_t i = 1; i < l.size(); ++i)
-  {
-    q += (l[i] - l[i - 1]).cwiseAbs().sum();
-  }
-  const double qstar = (l.back() - l.front()).cwiseAbs().sum();
+  paths.Direct = (previous - first).cwiseAbs();
+  return paths;
+}
+
+double IsometryRatio(const EdgeLengthPaths& paths)
+{
+  const double q = paths.Path.sum(), qstar = paths.Direct.sum();
   return qstar > 0.0 ? q / qstar : (q == 0.0 ? 1.0 : INFINITY);
+}
+
+double IsometryRatio(const MeshTopology& topo, const std::vector<Points>& frames)
+{
+  return frames.size() < 2 ? 1.0 : IsometryRatio(LengthPaths(topo, frames));
 }
 }

@@ -26,8 +26,20 @@ struct FrameMetrics
 FrameMetrics MeasureFrame(
   const MeshTopology& topo, const Points& x0, const Points& x1, const Points& x, double t);
 
+/// Per edge over frames sampled at increasing t from 0 to 1: Path, the sum
+/// of its length's changes from frame to frame, and Direct, its change from
+/// the first frame to the last. Q and Q* are their sums; Path - Direct is
+/// what the edge adds to Q - Q*.
+struct EdgeLengthPaths
+{
+  Eigen::VectorXd Path, Direct;
+};
+EdgeLengthPaths LengthPaths(const MeshTopology& topo, const std::vector<Points>& frames);
+
 /// Q / Q* over frames sampled at increasing t from 0 to 1 (Documentation/metrics.md).
 double IsometryRatio(const MeshTopology& topo, const std::vector<Points>& frames);
+/// The same from the frames' paths.
+double IsometryRatio(const EdgeLengthPaths& paths);
 
 /// Max distance of x to reference over the bounding-box diagonal of reference.
 double RelativeMaxDistance(const Points& x, const Points& reference);
