@@ -287,6 +287,12 @@ int main(int argc, char* argv[])
     imorph::MeshTopology::Build(static_cast<int>(source->GetNumberOfPoints()), ToTriangles(source));
   const imorph::Points x0 = ToPoints(source);
   const imorph::Points x1 = imorph::AlignRigidly(ToPoints(target), x0).Apply(ToPoints(target));
+  // The metrics compare a frame with the SLERP of the aligned poses' normals
+  // and with their points (docs/metrics.md), so the frames measured stay in
+  // the source's place: carried along the rigid motion between the poses, as
+  // the timed frames are, every normal would also be turned by the part of
+  // that motion at t (on the hand, 5 degrees of the mean normal deviation).
+  morph->InterpolateRigidMotionOff();
   imorph::FrameMetrics at[3];
   double maxCandidates = 0.0, totalCandidates = 0.0;
   const double ts[3] = { 0.25, 0.5, 0.75 };
