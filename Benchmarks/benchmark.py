@@ -43,7 +43,14 @@ ACCELERATED_SWEEP = [3, 5, 8, 15, 20, 30]
 DEFAULT_ITERATIONS = 10
 DEFAULT_ACCELERATION = 5
 SWEEP = ([(n, 0, 0.0) for n in PLAIN_SWEEP] + [(n, 5, 0.0) for n in ACCELERATED_SWEEP] +
-         [(10, 5, 0.1), (10, 2, 0.0), (10, 3, 0.0), (10, 8, 0.0)])
+         [(10, 2, 0.0), (10, 3, 0.0), (10, 8, 0.0)])
+# The best setting: 30 accelerated iterations, pulled toward the normals'
+# SLERP (NormalWeight, relative to the start's residual). Accelerated steps
+# alone keep normals further from their SLERP than plain steps at the same
+# error; the pull brings them closer. Other weights show its trade-off.
+BEST_ITERATIONS = 30
+BEST_NORMAL_WEIGHT = 0.2
+SWEEP += [(BEST_ITERATIONS, 5, w) for w in (0.1, BEST_NORMAL_WEIGHT, 0.5, 1.0)] + [(10, 5, BEST_NORMAL_WEIGHT)]
 # On the real pairs the plain iteration also runs to N = 300: the best
 # setting's error lies beyond plain N = 100's, and its normals are compared
 # with the plain iteration's at the same error, which needs plain points on
@@ -59,8 +66,7 @@ REAL_SWEEP += MIDDLE_SWEEP
 NRIC = {"horse": (0.0036, 12.0), "elephant": (0.0012, 234.0), "hand": (0.0020, 1.9), "cactus": (3.8e-5, 3.0)}
 # The best setting must be this many times faster than NRIC (30 on the cactus).
 NRIC_SPEEDUP = {"horse": 100, "elephant": 100, "hand": 100, "cactus": 30}
-BEST_ITERATIONS = 30
-QUICK_SWEEP = [(1, 0, 0.0), (30, 0, 0.0), (5, 5, 0.0), (10, 5, 0.1), (3, 5, 0.0, 6)]
+QUICK_SWEEP = [(1, 0, 0.0), (30, 0, 0.0), (5, 5, 0.0), (10, 5, BEST_NORMAL_WEIGHT), (3, 5, 0.0, 6)]
 # Real pairs (source, target) under the shared data folder.
 REAL = [
     ("hand", "hand/hand-0.ply", "hand/hand-20.ply"),
@@ -286,8 +292,10 @@ def quality_sections(rows, meshes, real):
               "the refinement's uniform weights), N as-rigid-as-possible local/global iterations toward the",
               "triangles with the interpolated lengths. \"AA5\" combines each step after the first with the last",
               "5 by Anderson acceleration, over-relaxed by 1.8 (with the safeguard that rejects a combination raising the",
-              "energy); \"plain\" is the classic iteration; \"pull 0.1\" adds the soft pull of each normal toward",
-              "its SLERP. The default is N = %d, AA%d." % (DEFAULT_ITERATIONS, DEFAULT_ACCELERATION), "",
+              "energy); \"plain\" is the classic iteration; \"pull W\" adds the soft pull of each normal toward",
+              "its SLERP, W times the start's residual relative to the target lengths (NormalWeight). The default",
+              "is N = %d, AA%d; the best setting N = %d, AA5, pull %g." % (
+                  DEFAULT_ITERATIONS, DEFAULT_ACCELERATION, BEST_ITERATIONS, BEST_NORMAL_WEIGHT), "",
               "| mesh | variant | RMS | 99th pct | max | Q/Q* | mean normal (deg) | area drift | volume drift | frame (ms) | frame / normals |",
               "|---|---|---|---|---|---|---|---|---|---|---|"]
     for m in meshes:
@@ -543,16 +551,15 @@ def target_section(rows, real, rounds, extra=(), cost=None):
             check("%s Refined (default) frame / plain N = 5 frame" % m, ref["frame_s"] / p5["frame_s"], 2.0)
     # The best setting against NRIC: its error at most, 100 times faster (30 on the cactus).
     for m, (error, seconds) in NRIC.items():
-        best = find(rows, m, "Refined", iterations=BEST_ITERATIONS)
+        best = find(rows, m, "Refined", iterations=BEST_ITERATIONS, normal_weight=BEST_NORMAL_WEIGHT)
         if not best:
             continue
-        check("%s Refined N = %d RMS / NRIC's" % (m, BEST_ITERATIONS), best["rms_length@0.5"] / error, 1.0)
-        check("%s Refined N = %d frame (s), bound NRIC's / %d" % (m, BEST_ITERATIONS, NRIC_SPEEDUP[m]),
-              best["frame_s"], seconds / NRIC_SPEEDUP[m])
+        label = "%s Refined N = %d, pull %g" % (m, BEST_ITERATIONS, BEST_NORMAL_WEIGHT)
+        check("%s RMS / NRIC's" % label, best["rms_length@0.5"] / error, 1.0)
+        check("%s frame (s), bound NRIC's / %d" % (label, NRIC_SPEEDUP[m]), best["frame_s"], seconds / NRIC_SPEEDUP[m])
         normal = plain_normal_at(rows, m, best["rms_length@0.5"])
         if normal:
-            check("%s Refined N = %d mean normal / plain's at the same error" % (m, BEST_ITERATIONS),
-                  best["mean_normal_deg@0.5"] / normal, 1.0)
+            check("%s mean normal / plain's at the same error" % label, best["mean_normal_deg@0.5"] / normal, 1.0)
     for label, value, bound in extra:
         check(label, value, bound)
     if checks:

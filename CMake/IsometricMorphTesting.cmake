@@ -9,12 +9,13 @@ get_filename_component(_isometricmorph_root "${CMAKE_CURRENT_LIST_DIR}/.." ABSOL
 find_program(SYSTEM_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 
 # The core's tests (plain C++, no VTK, no display), in the main build and,
-# but for the slow real-data one, in the sanitizer build.
+# but for the slow real-data ones, in the sanitizer build.
 set(ISOMETRICMORPH_CORE_TESTS
   TestContinuity
   TestDeformationGradient
   TestEndpoints
   TestKeyframeSpline
+  TestNormalPull
   TestPaperCandidatesFaithful
   TestPolygonExactness
   TestRealDataQuality

@@ -290,8 +290,12 @@ public:
   ///@{
   /**
    * REFINED only: weight of the pull of each triangle's plane toward the
-   * SLERP of its two normals. 0 (default) fits lengths best; 0.1 keeps
-   * normals closer to their interpolation for a little length accuracy.
+   * SLERP of its two normals, relative to the starting frame's residual
+   * against the interpolated edge lengths (so one weight does the same on
+   * poses near and far from isometric). 0 (default) fits lengths best; 0.2
+   * with 30 iterations keeps normals closer to their interpolation than
+   * plain iterations at the same length error, for about a third more
+   * time a frame (the benchmark report).
    */
   vtkSetClampMacro(NormalWeight, double, 0.0, 10.0);
   vtkGetMacro(NormalWeight, double);

@@ -70,7 +70,8 @@ double LocalStepAt(const MeshTopology& topo, const Eigen::VectorXd& lengths, con
       // The frame below takes nc as perpendicular to the first edge, true to
       // round-off only while the triangle is not flat: below a sine of 1e-6
       // between its edges the general fit re-orthogonalises instead.
-      if (!pull && area2 * area2 > 1e-12 * (a * a) * across.squaredNorm() && a * area2 > 1e-300)
+      const bool flat = !(area2 * area2 > 1e-12 * (a * a) * across.squaredNorm() && a * area2 > 1e-300);
+      if (!pull && !flat)
       {
         // The plane is the current triangle's own: in the frame u along its
         // first edge, v across it, its edges are (a, 0), (b - a, h),
@@ -81,6 +82,26 @@ double LocalStepAt(const MeshTopology& topo, const Eigen::VectorXd& lengths, con
         const double b = first.dot(across) * inverseA, h = area2 * inverseA;
         const Eigen::Vector2d current[3] = { { a, 0.0 }, { b - a, h }, { -b, -h } };
         FitInPlane(target, current, u, v, edges, 3 * g, e);
+      }
+      else if (!flat)
+      {
+        // The plane pulled toward the interpolated normal n: in its frame, u
+        // along the first edge's projection (so its v part is 0) and v
+        // across, the first and the third edges' projections give the
+        // second's, and the fit's energy adds each edge's part off the plane.
+        // One square root each for n and for u: this runs every iteration
+        // on every triangle.
+        const Vec3 pulled = nc + (options.NormalWeight * area2) * normals.col(g);
+        const double pulled2 = pulled.squaredNorm();
+        const Vec3 n = pulled2 > 1e-24 * area2 * area2 ? Vec3(pulled / std::sqrt(pulled2)) : Vec3(nc / area2);
+        const double firstOff = first.dot(n), acrossOff = across.dot(n);
+        const double along = std::sqrt(std::max(a * a - firstOff * firstOff, 1e-300));
+        const Vec3 u = (first - firstOff * n) / along;
+        const Vec3 v = n.cross(u);
+        const Eigen::Vector2d c2(across.dot(u), across.dot(v));
+        const Eigen::Vector2d current[3] = { { along, 0.0 }, { c2.x() - along, c2.y() }, -c2 };
+        FitInPlane(target, current, u, v, edges, 3 * g, e);
+        e += firstOff * firstOff + (acrossOff - firstOff) * (acrossOff - firstOff) + acrossOff * acrossOff;
       }
       else
       {
@@ -112,6 +133,25 @@ double LocalStepAt(const MeshTopology& topo, const Eigen::VectorXd& lengths, con
   });
 }
 
+// The square root of a local step's energy over the sum of the squared
+// target lengths of every triangle's edges: the start's RMS distance from
+// the target lengths, relative to them. The pull toward the normals' SLERP
+// is scaled by it because its tilt must stay within what the lengths leave
+// free: a weight that keeps a far-from-isometric pair's normals closer at
+// little cost in lengths would, on a nearly isometric pair (the cactus's
+// residual is a hundredth of the hand's), tilt triangles by more than its
+// lengths allow and double their error. Zero at t = 0 and 1, so the
+// endpoints stay fixed points; continuous in the poses, as the energy is.
+double RelativeResidual(const MeshTopology& topo, const Eigen::VectorXd& lengths, double energy)
+{
+  double squared = 0.0;
+  for (const auto& te : topo.TriangleEdges)
+  {
+    squared += lengths[te[0]] * lengths[te[0]] + lengths[te[1]] * lengths[te[1]] + lengths[te[2]] * lengths[te[2]];
+  }
+  return squared > 0.0 ? std::sqrt(energy / squared) : 0.0;
+}
+
 // The iterations; `place` puts the pieces where they belong after each
 // solve. With acceleration, each step's image is combined with the previous
 // ones, and the next iterate goes past the combination by the relaxation
@@ -134,15 +174,23 @@ RefinementReport Refine(const MeshTopology& topo, const DeformationGradientMorph
   anderson.Restart();
   bool accelerated = false; // whether x is a combination, not a plain image
   double accepted = std::numeric_limits<double>::infinity();
+  // The first step fits lengths alone; the pull of the others is the
+  // option's weight times that step's residual (RelativeResidual).
+  RefinementOptions step = options;
+  step.NormalWeight = 0.0;
   for (int iteration = 0; iteration < options.Iterations; ++iteration)
   {
-    double e = LocalStepAt(topo, lengths, normals, options, x, edges);
+    double e = LocalStepAt(topo, lengths, normals, step, x, edges);
     if (accelerated && e > accepted)
     {
       anderson.LastImage(x); // the plain image the combination replaced
       anderson.Restart();
-      e = LocalStepAt(topo, lengths, normals, options, x, edges);
+      e = LocalStepAt(topo, lengths, normals, step, x, edges);
       ++report.RejectedSteps;
+    }
+    if (iteration == 0 && options.NormalWeight > 0.0)
+    {
+      step.NormalWeight = options.NormalWeight * RelativeResidual(topo, lengths, e);
     }
     accepted = e;
     report.Energies.push_back(e);

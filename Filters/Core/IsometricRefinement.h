@@ -39,7 +39,9 @@ struct RefinementOptions
   /// iterations, as in the classic as-rigid-as-possible solver).
   int AccelerationHistory = 5;
   /// Weight of the pull of each triangle's plane toward the SLERP of its
-  /// normals (0: none).
+  /// normals, times the first step's residual relative to the target
+  /// lengths (0: none). 0.2 with 30 iterations: normals closer to their
+  /// SLERP than plain iterations' at the same error (the benchmark report).
   double NormalWeight = 0.0;
   /// Threads for the local step (0: all cores).
   int Threads = 0;

@@ -33,7 +33,7 @@ isometricmorph_add_checked_test(NAME Sanitize.FuzzBVH EXPECT "refused naming the
   COMMAND "$<TARGET_FILE:FuzzBVH>" 5000 1)
 
 set(sanitized_tests ${ISOMETRICMORPH_CORE_TESTS})
-list(REMOVE_ITEM sanitized_tests TestRealDataQuality TestContinuity) # minutes under the sanitizers; the main build runs them
+list(REMOVE_ITEM sanitized_tests TestRealDataQuality TestContinuity TestNormalPull) # minutes under the sanitizers; the main build runs them
 foreach (test IN LISTS sanitized_tests)
   isometricmorph_add_core_test(Sanitize ${test})
 endforeach ()
