@@ -48,6 +48,14 @@ double Seconds(Clock::time_point a)
   return std::chrono::duration<double>(Clock::now() - a).count();
 }
 
+// A weight as %g prints it (0.2, not 0.200000), for the variant's label.
+std::string Compact(double v)
+{
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
+
 double Median(std::vector<double> v)
 {
   std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
@@ -259,7 +267,7 @@ int main(int argc, char* argv[])
   const std::string label = method == "Refined"
     ? method + "-N" + std::to_string(morph->GetRefinementIterations()) +
       (morph->GetAccelerationHistory() > 0 ? "-AA" + std::to_string(morph->GetAccelerationHistory()) : "") +
-      (normalWeight > 0 ? "-pull" : "") +
+      (normalWeight > 0 ? "-pull" + Compact(normalWeight) : "") +
       (morph->GetMiddleFrameIterations() > 0 ? "-M" + std::to_string(morph->GetMiddleFrameIterations()) : "")
     : method;
   if (timingOnly)

@@ -61,8 +61,8 @@ MIDDLE_SWEEP = [(3, 5, 0.0, 8), (4, 5, 0.0, 12), (5, 5, 0.0, 10), (30, 5, 0.0, 3
 REAL_SWEEP += MIDDLE_SWEEP
 # The best optimisation-based method we know, GOAST's NRIC (Sassen et al.
 # 2020: edge lengths and dihedral angles blended linearly, then Gauss-Newton),
-# as measured on this machine for issue 15: RMS edge error at t = 0.5, and
-# seconds per frame. A reference line, not a run of this benchmark.
+# as measured for issue 15 on an earlier machine of this kind: RMS edge
+# error at t = 0.5, and seconds per frame. A reference line, not a run of this benchmark.
 NRIC = {"horse": (0.0036, 12.0), "elephant": (0.0012, 234.0), "hand": (0.0020, 1.9), "cactus": (3.8e-5, 3.0)}
 # The best setting must be this many times faster than NRIC (30 on the cactus).
 NRIC_SPEEDUP = {"horse": 100, "elephant": 100, "hand": 100, "cactus": 30}
@@ -388,7 +388,7 @@ def middle_frame_section(rows, real):
                     fmt(r["q_ratio"], 4), fmt(1000 * r["setup_s"]), fmt(1000 * r["frame_s"])))
     lines += ["", "Its error varies less with t than the default's (whose error peaks near t = 0.4, where the",
               "gradient's frame is furthest from isometric), so Q/Q* is lower at the same error at t = 0.5; and a",
-              "frame of N = 4 from a middle frame of 12 costs about half to three quarters of the default's. But the more isometric a frame, the less continuous the",
+              "frame of N = 4 from a middle frame of 12 costs under three quarters of the default's. But the more isometric a frame, the less continuous the",
               "morph is in the poses (the continuity section): it follows the noise of the interpolated lengths",
               "further, where the surface is nearly flat. The refinement's own convergence shows the same (the",
               "plain iteration's rows in the continuity section, and `MeasureContinuity MESH SOURCE TARGET",
@@ -406,8 +406,9 @@ def convergence_section(rows, real):
     reference lines (plain N = 100, NRIC) and what the other histories lose."""
     lines = ["", "## Convergence: accelerated against plain iterations", "",
              "Per pair, RMS edge error at t = 0.5 and frame time for each iteration count N, plain and",
-             "accelerated (AA5); the plain N = 100 figure and NRIC's (GOAST, measured on this machine for",
-             "issue 15; not rerun here) are the reference lines of the plot `convergence.png`.", "",
+             "accelerated (AA5); the plain N = 100 figure and NRIC's (GOAST, measured for issue 15 on an",
+             "earlier machine of this project's kind, whose speed this run's may not share: compare the",
+             "normals passes of the runs; not rerun here) are the reference lines of the plot `convergence.png`.", "",
              "| mesh | N | plain RMS | plain frame (ms) | AA5 RMS | AA5 frame (ms) |", "|---|---|---|---|---|---|"]
     for m in real:
         counts = sorted({int(r["iterations"]) for r in rows if r["mesh"] == m and refined_plainly(r)
@@ -434,7 +435,38 @@ def convergence_section(rows, real):
                 r = find(rows, m, "Refined", iterations=DEFAULT_ITERATIONS, acceleration=h)
                 cells.append("%s (%s)" % (fmt(r["rms_length@0.5"]), fmt(1000 * r["frame_s"])) if r else "-")
             lines.append("| %s | %s |" % (m, " | ".join(cells)))
+    lines += pull_table(rows, real)
     return lines + [""]
+
+
+def pull_table(rows, real):
+    """The normal pull at the best setting's iterations: what each weight
+    gives in length error and in normals, against the plain iteration's
+    normals at the same error (the normals target) and NRIC's error."""
+    weights = sorted({r["normal_weight"] for r in rows if r["method"] == "Refined" and
+                      r["iterations"] == BEST_ITERATIONS and r["acceleration"] == 5 and not r["middle_iterations"]})
+    if len(weights) < 2:
+        return []
+    lines = ["", "The normal pull at N = %d, AA5 (NormalWeight W, relative to the start's residual; the best" %
+             BEST_ITERATIONS,
+             "setting is W = %g): RMS error at t = 0.5, mean normal deviation from the SLERP, the plain" %
+             BEST_NORMAL_WEIGHT,
+             "iteration's at the same error (interpolated in log error) and their ratio, and the frame time. W = 0 is",
+             "the acceleration alone.", "",
+             "| mesh | W | RMS | / NRIC's | mean normal (deg) | plain's at that error | ratio | frame (ms) | frame / normals |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for m in real:
+        for w in weights:
+            r = find(rows, m, "Refined", iterations=BEST_ITERATIONS, acceleration=5, normal_weight=w)
+            if not r:
+                continue
+            plain = plain_normal_at(rows, m, r["rms_length@0.5"])
+            lines.append("| %s | %g | %s | %s | %s | %s | %s | %s | %s |" % (
+                m, w, fmt(r["rms_length@0.5"]),
+                fmt(r["rms_length@0.5"] / NRIC[m][0]) if m in NRIC else "-", fmt(r["mean_normal_deg@0.5"], 4),
+                fmt(plain, 4) if plain else "-", fmt(r["mean_normal_deg@0.5"] / plain, 4) if plain else "-",
+                fmt(1000 * r["frame_s"]), fmt(r["frame_s"] / r["normals_s"])))
+    return lines
 
 
 def speed_sections(rows, meshes, rounds):
@@ -552,9 +584,13 @@ def target_section(rows, real, rounds, extra=(), cost=None):
     # The best setting against NRIC: its error at most, 100 times faster (30 on the cactus).
     for m, (error, seconds) in NRIC.items():
         best = find(rows, m, "Refined", iterations=BEST_ITERATIONS, normal_weight=BEST_NORMAL_WEIGHT)
-        if not best:
-            continue
         label = "%s Refined N = %d, pull %g" % (m, BEST_ITERATIONS, BEST_NORMAL_WEIGHT)
+        if not best:
+            # Where the real pair's sweep ran (its plain N = 300 row), a
+            # missing best setting is a missed target, not a skipped one.
+            if plain_at(rows, m, 300):
+                check("%s measured (1: no row)" % label, 1.0, 0.0)
+            continue
         check("%s RMS / NRIC's" % label, best["rms_length@0.5"] / error, 1.0)
         check("%s frame (s), bound NRIC's / %d" % (label, NRIC_SPEEDUP[m]), best["frame_s"], seconds / NRIC_SPEEDUP[m])
         normal = plain_normal_at(rows, m, best["rms_length@0.5"])

@@ -278,7 +278,7 @@ public:
    * by, carried along with its rotation and weighted 4 t (1 - t). Default 0
    * (frames start from the deformation-gradient frame). 12, with 4
    * RefinementIterations, is more accurate than the default at t = 0.25 and
-   * 0.5, at half to three quarters of its time a frame, for a longer set-up; but
+   * 0.5, at under three quarters of its time a frame, for a longer set-up; but
    * the morph is then less continuous in the poses: noise on a pose moves it
    * further (see the benchmark report). No effect on triangulated polygons
    * and skeletons, whose morphs are exact.

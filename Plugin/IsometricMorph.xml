@@ -75,7 +75,7 @@
           poses are set up, for every frame to start from (0, the default:
           frames start from the deformation-gradient frame). 12, with 4
           refinement iterations, is more accurate than the default at t =
-          0.25 and 0.5, at half to three quarters of its time a frame, for a longer
+          0.25 and 0.5, at under three quarters of its time a frame, for a longer
           set-up; but the morph is then less continuous in the poses: noise
           on a pose moves it further (see the benchmark report). No effect
           on triangulated polygons and skeletons, whose morphs are exact.

@@ -42,6 +42,41 @@ inline void FitInPlane(const Eigen::Vector2d (&target)[3], const Eigen::Vector2d
   }
 }
 
+// The fit in the plane of a non-flat triangle pulled toward the interpolated
+// normal (`pull`: that normal times the weight): in the plane's frame, u
+// along the first edge's projection (so its v part is 0) and v across, the
+// first and the third edges' projections give the second's, and the fit's
+// energy adds each edge's part off the plane. One square root each for the
+// plane's normal and for u: this runs every iteration on every triangle.
+// Returns false, having done nothing, where the frame is ill-defined (the
+// first edge within 1e-6 of the plane's normal, or a pull that cancels the
+// triangle's normal): the general fit then takes the triangle.
+inline bool FitPulled(const Eigen::Vector2d (&target)[3], const Vec3& first, const Vec3& across, const Vec3& nc,
+  double area2, double a, const Vec3& pull, Points& edges, int column, double& energy)
+{
+  const Vec3 pulled = nc + area2 * pull;
+  const double pulled2 = pulled.squaredNorm();
+  if (!(pulled2 > 1e-12 * area2 * area2))
+  {
+    return false;
+  }
+  const Vec3 n = pulled / std::sqrt(pulled2);
+  const double firstOff = first.dot(n), acrossOff = across.dot(n);
+  const double along2 = a * a - firstOff * firstOff;
+  if (!(along2 > 1e-12 * a * a))
+  {
+    return false;
+  }
+  const double along = std::sqrt(along2);
+  const Vec3 u = (first - firstOff * n) / along;
+  const Vec3 v = n.cross(u);
+  const Eigen::Vector2d c2(across.dot(u), across.dot(v));
+  const Eigen::Vector2d current[3] = { { along, 0.0 }, { c2.x() - along, c2.y() }, -c2 };
+  FitInPlane(target, current, u, v, edges, column, energy);
+  energy += firstOff * firstOff + (acrossOff - firstOff) * (acrossOff - firstOff) + acrossOff * acrossOff;
+  return true;
+}
+
 // The local step: into `edges` each triangle's target edges turned by its
 // best rotation onto its current edges in x; returns the energy with those
 // rotations, sum over triangles g and edges k of |current_k - R_g T_k|^2.
@@ -83,27 +118,8 @@ double LocalStepAt(const MeshTopology& topo, const Eigen::VectorXd& lengths, con
         const Eigen::Vector2d current[3] = { { a, 0.0 }, { b - a, h }, { -b, -h } };
         FitInPlane(target, current, u, v, edges, 3 * g, e);
       }
-      else if (!flat)
-      {
-        // The plane pulled toward the interpolated normal n: in its frame, u
-        // along the first edge's projection (so its v part is 0) and v
-        // across, the first and the third edges' projections give the
-        // second's, and the fit's energy adds each edge's part off the plane.
-        // One square root each for n and for u: this runs every iteration
-        // on every triangle.
-        const Vec3 pulled = nc + (options.NormalWeight * area2) * normals.col(g);
-        const double pulled2 = pulled.squaredNorm();
-        const Vec3 n = pulled2 > 1e-24 * area2 * area2 ? Vec3(pulled / std::sqrt(pulled2)) : Vec3(nc / area2);
-        const double firstOff = first.dot(n), acrossOff = across.dot(n);
-        const double along = std::sqrt(std::max(a * a - firstOff * firstOff, 1e-300));
-        const Vec3 u = (first - firstOff * n) / along;
-        const Vec3 v = n.cross(u);
-        const Eigen::Vector2d c2(across.dot(u), across.dot(v));
-        const Eigen::Vector2d current[3] = { { along, 0.0 }, { c2.x() - along, c2.y() }, -c2 };
-        FitInPlane(target, current, u, v, edges, 3 * g, e);
-        e += firstOff * firstOff + (acrossOff - firstOff) * (acrossOff - firstOff) + acrossOff * acrossOff;
-      }
-      else
+      else if (flat || !FitPulled(target, first, across, nc, area2, a, options.NormalWeight * normals.col(g),
+                         edges, 3 * g, e))
       {
         const Vec3 current3[3] = { first, x.col(c[2]) - x.col(c[1]), -across };
         // The plane of the fit: the current triangle's, pulled toward the
@@ -140,8 +156,9 @@ double LocalStepAt(const MeshTopology& topo, const Eigen::VectorXd& lengths, con
 // free: a weight that keeps a far-from-isometric pair's normals closer at
 // little cost in lengths would, on a nearly isometric pair (the cactus's
 // residual is a hundredth of the hand's), tilt triangles by more than its
-// lengths allow and double their error. Zero at t = 0 and 1, so the
-// endpoints stay fixed points; continuous in the poses, as the energy is.
+// lengths allow and double their error. Round-off at t = 0 and 1, where the
+// pull is toward the pose's own normals anyway; continuous in the poses, as
+// the energy is.
 double RelativeResidual(const MeshTopology& topo, const Eigen::VectorXd& lengths, double energy)
 {
   double squared = 0.0;
@@ -188,7 +205,7 @@ RefinementReport Refine(const MeshTopology& topo, const DeformationGradientMorph
       e = LocalStepAt(topo, lengths, normals, step, x, edges);
       ++report.RejectedSteps;
     }
-    if (iteration == 0 && options.NormalWeight > 0.0)
+    if (iteration == 0 && options.NormalWeight > 0.0 && normals.cols() == m)
     {
       step.NormalWeight = options.NormalWeight * RelativeResidual(topo, lengths, e);
     }

@@ -31,7 +31,7 @@ struct RefinementOptions
   /// Iterations of the middle frame at set-up, for frames to start from it
   /// (MiddleFrameStart); 0: frames start from the deformation gradient's
   /// frame. 12 with 4 a frame: more accurate than the default at t = 0.25
-  /// and 0.5, at half to three quarters of its time a frame, but less continuous in
+  /// and 0.5, at under three quarters of its time a frame, but less continuous in
   /// the poses (a more isometric frame follows the noise of the lengths
   /// further; the benchmark report).
   int MiddleIterations = 0;
@@ -40,7 +40,8 @@ struct RefinementOptions
   int AccelerationHistory = 5;
   /// Weight of the pull of each triangle's plane toward the SLERP of its
   /// normals, times the first step's residual relative to the target
-  /// lengths (0: none). 0.2 with 30 iterations: normals closer to their
+  /// lengths (0: none), so the first step is never pulled (nor, with one
+  /// iteration, any). 0.2 with 30 iterations: normals closer to their
   /// SLERP than plain iterations' at the same error (the benchmark report).
   double NormalWeight = 0.0;
   /// Threads for the local step (0: all cores).
@@ -53,7 +54,8 @@ struct RefinementOptions
 
 /// What the iterations did: the energy (sum over triangles and edges of the
 /// squared distance of each edge to its target turned by the best rotation)
-/// at each step's start, after the safeguard: never rising; and the
+/// at each step's start, after the safeguard: never rising (with a normal
+/// pull, from the second step on: the first is not pulled); and the
 /// accelerated steps the safeguard rejected because they raised it.
 struct RefinementReport
 {

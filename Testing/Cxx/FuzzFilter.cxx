@@ -269,7 +269,8 @@ void RandomSettings(std::mt19937& rng, vtkIsometricMorph* morph)
   morph->SetRefinementIterations(fuzz::Uniform(rng, 0, 3));
   morph->SetAccelerationHistory(fuzz::Uniform(rng, 0, 5));
   morph->SetMiddleFrameIterations(fuzz::Uniform(rng, 0, 3));
-  morph->SetNormalWeight(fuzz::Uniform(rng, 0, 1) ? 0.1 : 0.0);
+  const int pull = fuzz::Uniform(rng, 0, 2);
+  morph->SetNormalWeight(pull == 0 ? 0.0 : pull == 1 ? 0.2 : 10.0);
   morph->SetCandidateBudget(1024 * fuzz::Uniform(rng, 1, 4));
   morph->SetOutputPointsPrecision(fuzz::Uniform(rng, 0, 2));
   morph->SetNumberOfTimeSteps(fuzz::Uniform(rng, 2, 30));

@@ -135,8 +135,8 @@ int main()
   auto camel0 = ReadPose("camel-01.ply"), camel1 = ReadPose("camel-02.ply");
 
   // The camel: 26 non-manifold edges, 14 duplicate faces, 5 boundary edges. It
-  // morphs, no worse than the horse. The error is measured against the
-  // aligned target, as the filter gives S(1).
+  // morphs, no worse than the horse. The error is measured against S(1),
+  // the target in its own place: edge lengths do not see where it is.
   auto camelEnd = Morph(camel0, camel1, 1.0);
   auto camelMid = Morph(camel0, camel1, 0.5);
   auto horseEnd = Morph(horse0, horse1, 1.0);

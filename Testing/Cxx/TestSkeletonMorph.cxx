@@ -66,7 +66,8 @@ int main()
   vtkNew<vtkIsometricMorph> morph;
   morph->SetInputData(0, s0);
   morph->SetTargetData(s1);
-  // The reference: the aligned target is S(1).
+  // The reference: S(1), the target in its own place (only its shape is
+  // compared below, by distances between joints).
   morph->UpdateTimeStep(1.0);
   vtkNew<vtkPolyData> end;
   end->DeepCopy(morph->GetOutput());
@@ -103,7 +104,7 @@ int main()
   test::Check(passed && passed->GetNumberOfTuples() == 30 && passed->GetTuple1(7) == 107,
     "point data of the source passes through");
 
-  // S(1) is the aligned target: same shape as frame 240 (distances between all joints).
+  // S(1) is the target: same shape as frame 240 (distances between all joints).
   double shapeError = 0.0;
   for (vtkIdType i = 0; i < 30; ++i)
   {

@@ -54,7 +54,10 @@ MorphOptions RandomOptions(std::mt19937& rng)
     : weighting == 1                 ? PoissonWeights::Area
                                      : PoissonWeights::Cotangent;
   options.Refinement.Iterations = fuzz::Uniform(rng, 0, 3);
-  options.Refinement.NormalWeight = fuzz::Uniform(rng, 0, 1) ? 0.1 : 0.0;
+  // The pull up to its largest weight, where a far-from-isometric case
+  // tilts planes furthest (the pulled fit's frame must then hold).
+  const int pull = fuzz::Uniform(rng, 0, 2);
+  options.Refinement.NormalWeight = pull == 0 ? 0.0 : pull == 1 ? 0.2 : 10.0;
   options.CandidateBudget = 2048;
   return options;
 }
