@@ -19,6 +19,27 @@ namespace imorph
 {
 namespace test
 {
+/// The refined morph's options with these iterations, normal pull and
+/// Anderson history; the rest at their defaults.
+inline MorphOptions RefinedOptions(
+  int iterations, double normalWeight = 0.0, int history = RefinementOptions().AccelerationHistory)
+{
+  MorphOptions options;
+  options.MorphMethod = Method::Refined;
+  options.Refinement.Iterations = iterations;
+  options.Refinement.NormalWeight = normalWeight;
+  options.Refinement.AccelerationHistory = history;
+  return options;
+}
+
+/// The metrics of the morph from a to b with these options at t = 0.5.
+inline FrameMetrics MetricsAtHalf(const PlyMesh& a, const PlyMesh& b, const MorphOptions& options)
+{
+  IsometricMorphCore core;
+  core.Setup(a.X, b.X, a.Cells, options);
+  return MeasureFrame(core.Topology(), core.Source(), core.AlignedTarget(), core.Evaluate(0.5).Positions, 0.5);
+}
+
 inline std::string DataFile(const std::string& name)
 {
   return std::string(ISOMETRICMORPH_DATA_DIR) + "/" + name;

@@ -19,14 +19,7 @@ namespace
 {
 FrameMetrics AtHalf(const PlyMesh& a, const PlyMesh& b, int iterations, int history, double normalWeight)
 {
-  MorphOptions options;
-  options.MorphMethod = Method::Refined;
-  options.Refinement.Iterations = iterations;
-  options.Refinement.AccelerationHistory = history;
-  options.Refinement.NormalWeight = normalWeight;
-  IsometricMorphCore core;
-  core.Setup(a.X, b.X, a.Cells, options);
-  return MeasureFrame(core.Topology(), core.Source(), core.AlignedTarget(), core.Evaluate(0.5).Positions, 0.5);
+  return test::MetricsAtHalf(a, b, test::RefinedOptions(iterations, normalWeight, history));
 }
 
 // The plain iteration's mean normal deviation at `error`, interpolated in

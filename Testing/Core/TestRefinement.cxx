@@ -11,20 +11,12 @@ namespace
 {
 MorphOptions Refined(int iterations, double normalWeight = 0.0, int history = RefinementOptions().AccelerationHistory)
 {
-  MorphOptions options;
-  options.MorphMethod = Method::Refined;
-  options.Refinement.Iterations = iterations;
-  options.Refinement.NormalWeight = normalWeight;
-  options.Refinement.AccelerationHistory = history;
-  return options;
+  return test::RefinedOptions(iterations, normalWeight, history);
 }
 
 double RmsAtHalf(const PlyMesh& a, const PlyMesh& b, const MorphOptions& options)
 {
-  IsometricMorphCore core;
-  core.Setup(a.X, b.X, a.Cells, options);
-  return MeasureFrame(core.Topology(), core.Source(), core.AlignedTarget(), core.Evaluate(0.5).Positions, 0.5)
-    .RelativeRmsLengthError;
+  return test::MetricsAtHalf(a, b, options).RelativeRmsLengthError;
 }
 }
 
