@@ -10,7 +10,7 @@ vtk_module_autoinit(TARGETS MorphBenchmark MODULES VTK::IOPLY)
 # silently break.
 if (BUILD_TESTING)
   isometricmorph_add_checked_test(NAME Benchmark.Quick
-    EXPECT "benchmark: 16 results parsed, 2 scaling rounds, 60 continuity rows, 2 cost rounds"
+    EXPECT "benchmark: 16 results parsed, 2 scaling rounds, 60 continuity rows, 2 cost rounds, 12 acceleration rows"
     COMMAND "${SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/benchmark.py" --quick
       --build "${PROJECT_BINARY_DIR}" --data "${PROJECT_SOURCE_DIR}/Data"
       --out "${CMAKE_CURRENT_BINARY_DIR}/quick")
@@ -27,6 +27,11 @@ endif ()
 add_executable(MeasureContinuity MeasureContinuity.cxx)
 target_link_libraries(MeasureContinuity PRIVATE IsometricMorphCore IsometricMorphMetrics)
 target_include_directories(MeasureContinuity PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Core") # PlyMesh.h
+
+# The refinement's accelerations side by side: Anderson and quasi-Newton.
+add_executable(CompareAccelerations CompareAccelerations.cxx)
+target_link_libraries(CompareAccelerations PRIVATE IsometricMorphCore IsometricMorphMetrics)
+target_include_directories(CompareAccelerations PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Core") # PlyMesh.h
 
 # Where a morph's Q - Q* comes from: its edges' excess, and how much of it
 # lies near the places where the poses are far from isometric.

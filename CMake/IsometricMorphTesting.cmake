@@ -18,6 +18,7 @@ set(ISOMETRICMORPH_CORE_TESTS
   TestNormalPull
   TestPaperCandidatesFaithful
   TestPolygonExactness
+  TestQuasiNewton
   TestRealDataQuality
   TestRefinement
   TestRigidMotion

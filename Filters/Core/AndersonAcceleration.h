@@ -14,28 +14,20 @@
 #ifndef imorph_AndersonAcceleration_h
 #define imorph_AndersonAcceleration_h
 
-#include "MeshTypes.h"
+#include "FixedPointAccelerator.h"
 
 namespace imorph
 {
-class AndersonAcceleration
+class AndersonAcceleration : public FixedPointAccelerator
 {
 public:
   /// `history`: how many past residual differences the combination uses;
   /// `threads`: for the passes over the vectors (0: all cores).
   explicit AndersonAcceleration(int history, int threads = 0);
 
-  /// Given an iterate x and its image g = G(x), replaces g by the
-  /// accelerated next iterate; returns whether it did. The first call (and
-  /// the first after Restart) leaves g as it is.
-  bool Accelerate(const Points& x, Points& g);
-
-  /// The image g given to the last Accelerate, as it was before the
-  /// combination replaced it (the plain step to fall back on).
-  void LastImage(Points& into) const;
-
-  /// Forgets the history (after a rejected step).
-  void Restart();
+  bool Accelerate(const Points& x, Points& g) override;
+  void LastImage(Points& into) const override;
+  void Restart() override;
 
   /// How far past the combined image the next iterate goes: x_ + beta (g_ - x_)
   /// from the combined iterate x_ and image g_. Over-relaxed, because the

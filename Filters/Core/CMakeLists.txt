@@ -18,6 +18,7 @@ add_library(IsometricMorphCore OBJECT
   PaperMethod.cxx
   PaperReconstruction.cxx
   PoseGeometry.cxx
+  QuasiNewtonAcceleration.cxx
   RefinedMethod.cxx
   RigidAlignment.cxx
   ShapeSpaceEncoding.cxx

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "IsometricRefinement.h"
 
+#include "AndersonAcceleration.h"
 #include "ParallelBlocks.h"
+#include "QuasiNewtonAcceleration.h"
 #include "Slerp.h"
 
 #include <Eigen/Geometry>
@@ -169,12 +171,25 @@ double RelativeResidual(const MeshTopology& topo, const Eigen::VectorXd& lengths
   return squared > 0.0 ? std::sqrt(energy / squared) : 0.0;
 }
 
+// The options' accelerator; the quasi-Newton steps take their metric from
+// the global solve's weights.
+std::unique_ptr<FixedPointAccelerator> MakeAccelerator(
+  const MeshTopology& topo, const DeformationGradientMorph& start, const RefinementOptions& options)
+{
+  if (options.Acceleration == FixedPointAcceleration::QuasiNewton)
+  {
+    return std::make_unique<QuasiNewtonAcceleration>(
+      options.AccelerationHistory, topo, start.Stitcher().EdgeWeights());
+  }
+  return std::make_unique<AndersonAcceleration>(options.AccelerationHistory, options.Threads);
+}
+
 // The iterations; `place` puts the pieces where they belong after each
-// solve. With acceleration, each step's image is combined with the previous
-// ones, and the next iterate goes past the combination by the relaxation
-// factor (AndersonAcceleration); a combination that raises the energy above
-// the last accepted iterate's is rejected for the plain image it replaced
-// (the safeguard), so the energy never rises. The first and the last steps
+// solve. With acceleration, the accelerator proposes the next iterate from
+// each step's image and the previous ones (AndersonAcceleration: past their
+// best combination by the relaxation factor); a proposal that raises the
+// energy above the last accepted iterate's is rejected for the plain image
+// it replaced (the safeguard), so the energy never rises. The first and the last steps
 // are always plain.
 template <typename Place>
 RefinementReport Refine(const MeshTopology& topo, const DeformationGradientMorph& start,
@@ -187,8 +202,15 @@ RefinementReport Refine(const MeshTopology& topo, const DeformationGradientMorph
   Points& g = workspace.Image;
   edges.resize(3, 3 * m);
   const bool accelerate = options.AccelerationHistory > 0;
-  AndersonAcceleration& anderson = workspace.Acceleration;
-  anderson.Restart();
+  if (accelerate && !workspace.Accelerator)
+  {
+    workspace.Accelerator = MakeAccelerator(topo, start, options);
+  }
+  FixedPointAccelerator* accelerator = workspace.Accelerator.get();
+  if (accelerator)
+  {
+    accelerator->Restart();
+  }
   bool accelerated = false; // whether x is a combination, not a plain image
   double accepted = std::numeric_limits<double>::infinity();
   // The first step fits lengths alone; the pull of the others is the
@@ -200,8 +222,8 @@ RefinementReport Refine(const MeshTopology& topo, const DeformationGradientMorph
     double e = LocalStepAt(topo, lengths, normals, step, x, edges);
     if (accelerated && e > accepted)
     {
-      anderson.LastImage(x); // the plain image the combination replaced
-      anderson.Restart();
+      accelerator->LastImage(x); // the plain image the combination replaced
+      accelerator->Restart();
       e = LocalStepAt(topo, lengths, normals, step, x, edges);
       ++report.RejectedSteps;
     }
@@ -219,7 +241,7 @@ RefinementReport Refine(const MeshTopology& topo, const DeformationGradientMorph
     // the mesh, not the slow smooth error), and combinations that include
     // it converge more slowly (on the horse, at 10 iterations, a 1% larger
     // error).
-    accelerated = accelerate && iteration >= 1 && iteration + 1 < options.Iterations && anderson.Accelerate(x, g);
+    accelerated = accelerate && iteration >= 1 && iteration + 1 < options.Iterations && accelerator->Accelerate(x, g);
     x.swap(g);
     if (workspace.AfterStep)
     {

@@ -15,14 +15,26 @@
 #ifndef imorph_IsometricRefinement_h
 #define imorph_IsometricRefinement_h
 
-#include "AndersonAcceleration.h"
 #include "DeformationGradient.h"
+#include "FixedPointAccelerator.h"
 
 #include <functional>
+#include <memory>
 #include <vector>
 
 namespace imorph
 {
+/// How the refinement's steps are accelerated (with a history above 0).
+enum class FixedPointAcceleration
+{
+  /// Anderson acceleration (AndersonAcceleration): the default.
+  Anderson,
+  /// L-BFGS steps preconditioned by the global solve
+  /// (QuasiNewtonAcceleration): measured against Anderson in the benchmark
+  /// report, where it loses at the default's iterations.
+  QuasiNewton
+};
+
 struct RefinementOptions
 {
   /// Global solves per frame (each after one local step). 10 accelerated
@@ -35,9 +47,11 @@ struct RefinementOptions
   /// the poses (a more isometric frame follows the noise of the lengths
   /// further; the benchmark report).
   int MiddleIterations = 0;
-  /// Past steps the Anderson acceleration combines (0: plain local/global
+  /// Past steps the acceleration uses (0: plain local/global
   /// iterations, as in the classic as-rigid-as-possible solver).
   int AccelerationHistory = 5;
+  /// What combines them.
+  FixedPointAcceleration Acceleration = FixedPointAcceleration::Anderson;
   /// Weight of the pull of each triangle's plane toward the SLERP of its
   /// normals, times the first step's residual relative to the target
   /// lengths (0: none), so the first step is never pulled (nor, with one
@@ -67,18 +81,16 @@ struct RefinementReport
 };
 
 /// Storage for one frame's iterations: the triangles' fitted edges (the
-/// start's too), the image of each step and the acceleration's history.
+/// start's too), the image of each step and the acceleration's history
+/// (made at the first step, for the options' FixedPointAcceleration).
 /// Made once per frame, not per step: at a million triangles each step
 /// would otherwise map 100 MB afresh. Not kept between frames, whose
 /// measures and output would then come on top of it (the peak memory).
 struct RefinementWorkspace
 {
-  explicit RefinementWorkspace(const RefinementOptions& options)
-    : Acceleration(options.AccelerationHistory, options.Threads)
-  {
-  }
+  explicit RefinementWorkspace(const RefinementOptions&) {}
   Points Edges, Image;
-  AndersonAcceleration Acceleration;
+  std::unique_ptr<FixedPointAccelerator> Accelerator;
   /// Called after each step with the share of the iterations done, for the
   /// progress bar: a long refinement (the middle frame's, or many
   /// iterations on a large mesh) must show it moves and honour an abort,

@@ -62,6 +62,9 @@ public:
   /// edge k (from point k to point k + 1) of triangle g.
   void StitchEdges(const MeshTopology& topo, const Points& edges, Points& x) const;
 
+  /// The weights of each triangle's edge terms (3 per triangle; empty for all 1).
+  const std::vector<double>& EdgeWeights() const { return this->Weights; }
+
   /// Per point, the RMS distance of its triangle copies to its stitched position.
   static Eigen::VectorXd CopySpread(const MeshTopology& topo, const Points& copies, const Points& x);
 

@@ -25,7 +25,9 @@ FLOORS = [
     ("geometry and solvers", {
         "MeshTopology": "edges, dual arcs, pieces",
         "Slerp": "SLERP of directions",
+        "FixedPointAccelerator": "the refinement's accelerations, one interface",
         "AndersonAcceleration": "Anderson acceleration of a fixed-point iteration",
+        "QuasiNewtonAcceleration": "L-BFGS steps preconditioned by the global solve",
         "BVHMotion": "a BVH clip: hierarchy, frames, forward kinematics",
         "RigidAlignment": "Kabsch alignment",
         "SupernodalSolve": "back-substitution on CHOLMOD's factor",
