@@ -33,8 +33,9 @@ inline void FitInPlane(const Eigen::Vector2d (&target)[3], const Eigen::Vector2d
   }
   // Sums of squared lengths: far from overflow, so no std::hypot (its
   // care for the extremes costs time in the innermost loop).
-  const double r = std::sqrt(cosSum * cosSum + sinSum * sinSum);
-  const double co = r > 0.0 ? cosSum / r : 1.0, si = r > 0.0 ? sinSum / r : 0.0;
+  const double r2 = cosSum * cosSum + sinSum * sinSum;
+  const double inverseR = r2 > 0.0 ? 1.0 / std::sqrt(r2) : 0.0;
+  const double co = r2 > 0.0 ? cosSum * inverseR : 1.0, si = sinSum * inverseR;
   for (int k = 0; k < 3; ++k)
   {
     const double ex = co * target[k].x() - si * target[k].y();
@@ -48,13 +49,14 @@ inline void FitInPlane(const Eigen::Vector2d (&target)[3], const Eigen::Vector2d
 // normal (`pull`: that normal times the weight): in the plane's frame, u
 // along the first edge's projection (so its v part is 0) and v across, the
 // first and the third edges' projections give the second's, and the fit's
-// energy adds each edge's part off the plane. One square root each for the
-// plane's normal and for u: this runs every iteration on every triangle.
+// energy adds each edge's part off the plane. One square root and one
+// division each for the plane's normal and for u (`a2`: the first edge's
+// squared length): this runs every iteration on every triangle.
 // Returns false, having done nothing, where the frame is ill-defined (the
 // first edge within 1e-6 of the plane's normal, or a pull that cancels the
 // triangle's normal): the general fit then takes the triangle.
 inline bool FitPulled(const Eigen::Vector2d (&target)[3], const Vec3& first, const Vec3& across, const Vec3& nc,
-  double area2, double a, const Vec3& pull, Points& edges, int column, double& energy)
+  double area2, double a2, const Vec3& pull, Points& edges, int column, double& energy)
 {
   const Vec3 pulled = nc + area2 * pull;
   const double pulled2 = pulled.squaredNorm();
@@ -62,15 +64,15 @@ inline bool FitPulled(const Eigen::Vector2d (&target)[3], const Vec3& first, con
   {
     return false;
   }
-  const Vec3 n = pulled / std::sqrt(pulled2);
+  const Vec3 n = (1.0 / std::sqrt(pulled2)) * pulled;
   const double firstOff = first.dot(n), acrossOff = across.dot(n);
-  const double along2 = a * a - firstOff * firstOff;
-  if (!(along2 > 1e-12 * a * a))
+  const double along2 = a2 - firstOff * firstOff;
+  if (!(along2 > 1e-12 * a2))
   {
     return false;
   }
   const double along = std::sqrt(along2);
-  const Vec3 u = (first - firstOff * n) / along;
+  const Vec3 u = (1.0 / along) * (first - firstOff * n);
   const Vec3 v = n.cross(u);
   const Eigen::Vector2d c2(across.dot(u), across.dot(v));
   const Eigen::Vector2d current[3] = { { along, 0.0 }, { c2.x() - along, c2.y() }, -c2 };
@@ -79,10 +81,32 @@ inline bool FitPulled(const Eigen::Vector2d (&target)[3], const Vec3& first, con
   return true;
 }
 
-// The local step: into `edges` each triangle's target edges turned by its
-// best rotation onto its current edges in x; returns the energy with those
-// rotations, sum over triangles g and edges k of |current_k - R_g T_k|^2.
-double LocalStepAt(const MeshTopology& topo, const Eigen::VectorXd& lengths, const Points& normals,
+// Each triangle's target, the planar triangle with the interpolated
+// lengths, first point at the origin, first edge along x: as columns
+// (first edge's length, the third point's x and y). The same for every step
+// of a frame, so made once.
+Points TargetShapes(const MeshTopology& topo, const Eigen::VectorXd& lengths, int threads)
+{
+  const int m = static_cast<int>(topo.Cells.size());
+  Points shapes(3, m);
+  ForEachBlock(m, threads, [&](int begin, int end) {
+    for (int g = begin; g < end; ++g)
+    {
+      const auto& te = topo.TriangleEdges[g];
+      const double l0 = lengths[te[0]], l1 = lengths[te[1]], l2 = lengths[te[2]];
+      const double px = l0 > 0.0 ? (l0 * l0 + l2 * l2 - l1 * l1) / (2.0 * l0) : 0.0;
+      shapes.col(g) = Vec3(l0, px, std::sqrt(std::max(0.0, l2 * l2 - px * px)));
+    }
+  });
+  return shapes;
+}
+
+// The local step: into `edges` each triangle's target edges (`shapes`,
+// TargetShapes) turned by its best rotation onto its current edges in x;
+// returns the energy with those rotations, sum over triangles g and edges k
+// of |current_k - R_g T_k|^2. Divisions and square roots are most of its
+// time: each is taken once and multiplied by.
+double LocalStepAt(const MeshTopology& topo, const Points& shapes, const Points& normals,
   const RefinementOptions& options, const Points& x, Points& edges)
 {
   const int m = static_cast<int>(topo.Cells.size());
@@ -91,37 +115,34 @@ double LocalStepAt(const MeshTopology& topo, const Eigen::VectorXd& lengths, con
     double energy = 0.0;
     for (int g = begin; g < end; ++g)
     {
-      const auto& te = topo.TriangleEdges[g];
-      // Target: the planar triangle with the interpolated lengths, first
-      // point at the origin, first edge along x.
-      const double l0 = lengths[te[0]], l1 = lengths[te[1]], l2 = lengths[te[2]];
-      const double px = l0 > 0.0 ? (l0 * l0 + l2 * l2 - l1 * l1) / (2.0 * l0) : 0.0;
-      const double py = std::sqrt(std::max(0.0, l2 * l2 - px * px));
+      const double l0 = shapes(0, g), px = shapes(1, g), py = shapes(2, g);
       const Eigen::Vector2d target[3] = { { l0, 0.0 }, { px - l0, py }, { -px, -py } };
       const Triangle& c = topo.Cells[g];
       const Vec3 first = x.col(c[1]) - x.col(c[0]);
       const Vec3 across = x.col(c[2]) - x.col(c[0]);
       const Vec3 nc = first.cross(across);
-      const double a = first.norm(), area2 = nc.norm();
+      const double a2 = first.squaredNorm(), nc2 = nc.squaredNorm();
+      const double inverseA = 1.0 / std::sqrt(a2), inverseArea2 = 1.0 / std::sqrt(nc2);
       double e = 0.0;
       // The frame below takes nc as perpendicular to the first edge, true to
       // round-off only while the triangle is not flat: below a sine of 1e-6
-      // between its edges the general fit re-orthogonalises instead.
-      const bool flat = !(area2 * area2 > 1e-12 * (a * a) * across.squaredNorm() && a * area2 > 1e-300);
+      // between its edges (or an edge length times twice the area below
+      // 1e-300, or either zero) the general fit re-orthogonalises instead.
+      const bool flat = !(nc2 > 1e-12 * a2 * across.squaredNorm() && inverseA * inverseArea2 < 1e300);
       if (!pull && !flat)
       {
         // The plane is the current triangle's own: in the frame u along its
         // first edge, v across it, its edges are (a, 0), (b - a, h),
         // (-b, -h), so the fit needs no projections.
-        const double inverseA = 1.0 / a;
+        const double a = a2 * inverseA;
         const Vec3 u = inverseA * first;
-        const Vec3 v = (inverseA / area2) * nc.cross(first);
-        const double b = first.dot(across) * inverseA, h = area2 * inverseA;
+        const Vec3 v = (inverseA * inverseArea2) * nc.cross(first);
+        const double b = first.dot(across) * inverseA, h = nc2 * inverseArea2 * inverseA;
         const Eigen::Vector2d current[3] = { { a, 0.0 }, { b - a, h }, { -b, -h } };
         FitInPlane(target, current, u, v, edges, 3 * g, e);
       }
-      else if (flat || !FitPulled(target, first, across, nc, area2, a, options.NormalWeight * normals.col(g),
-                         edges, 3 * g, e))
+      else if (flat || !FitPulled(target, first, across, nc, nc2 * inverseArea2, a2,
+                         options.NormalWeight * normals.col(g), edges, 3 * g, e))
       {
         const Vec3 current3[3] = { first, x.col(c[2]) - x.col(c[1]), -across };
         // The plane of the fit: the current triangle's, pulled toward the
@@ -217,14 +238,15 @@ RefinementReport Refine(const MeshTopology& topo, const DeformationGradientMorph
   // option's weight times that step's residual (RelativeResidual).
   RefinementOptions step = options;
   step.NormalWeight = 0.0;
+  const Points shapes = TargetShapes(topo, lengths, options.Threads);
   for (int iteration = 0; iteration < options.Iterations; ++iteration)
   {
-    double e = LocalStepAt(topo, lengths, normals, step, x, edges);
+    double e = LocalStepAt(topo, shapes, normals, step, x, edges);
     if (accelerated && e > accepted)
     {
       accelerator->LastImage(x); // the plain image the combination replaced
       accelerator->Restart();
-      e = LocalStepAt(topo, lengths, normals, step, x, edges);
+      e = LocalStepAt(topo, shapes, normals, step, x, edges);
       ++report.RejectedSteps;
     }
     if (iteration == 0 && options.NormalWeight > 0.0 && normals.cols() == m)
