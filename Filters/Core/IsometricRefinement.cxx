@@ -64,15 +64,19 @@ inline bool FitPulled(const Eigen::Vector2d (&target)[3], const Vec3& first, con
   {
     return false;
   }
-  const Vec3 n = (1.0 / std::sqrt(pulled2)) * pulled;
-  const double firstOff = first.dot(n), acrossOff = across.dot(n);
-  const double along2 = a2 - firstOff * firstOff;
+  // The plane's unit normal and the first edge's part along it both from
+  // `pulled` as it is: the square root waits on neither.
+  const double inversePulled2 = 1.0 / pulled2, inversePulled = std::sqrt(inversePulled2);
+  const Vec3 n = inversePulled * pulled;
+  const double firstAlong = first.dot(pulled), acrossAlong = across.dot(pulled);
+  const double along2 = a2 - firstAlong * firstAlong * inversePulled2;
   if (!(along2 > 1e-12 * a2))
   {
     return false;
   }
   const double along = std::sqrt(along2);
-  const Vec3 u = (1.0 / along) * (first - firstOff * n);
+  const Vec3 u = (1.0 / along) * (first - (firstAlong * inversePulled2) * pulled);
+  const double firstOff = firstAlong * inversePulled, acrossOff = acrossAlong * inversePulled;
   const Vec3 v = n.cross(u);
   const Eigen::Vector2d c2(across.dot(u), across.dot(v));
   const Eigen::Vector2d current[3] = { { along, 0.0 }, { c2.x() - along, c2.y() }, -c2 };
