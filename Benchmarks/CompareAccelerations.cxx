@@ -54,11 +54,11 @@ int main(int argc, char* argv[])
     {
       const char* Name;
       int History;
-      FixedPointAcceleration Kind;
+      AccelerationMethod Kind;
     };
-    const Variant variants[] = { { "plain", 0, FixedPointAcceleration::Anderson },
-      { "anderson", history, FixedPointAcceleration::Anderson },
-      { "quasi-newton", history, FixedPointAcceleration::QuasiNewton } };
+    const Variant variants[] = { { "plain", 0, AccelerationMethod::Anderson },
+      { "anderson", history, AccelerationMethod::Anderson },
+      { "quasi-newton", history, AccelerationMethod::QuasiNewton } };
     for (int iterations : { 5, 10, 15, 30 })
     {
       for (const Variant& v : variants)

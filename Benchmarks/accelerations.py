@@ -55,23 +55,22 @@ def section(rows):
     counts = sorted({r["iterations"] for r in rows})
     lines = ["", "## Quasi-Newton steps against Anderson acceleration", "",
              "Issue 15's candidates for a faster refinement included Newton-type steps that reuse the",
-             "factorisation. The quasi-Newton candidate (`FixedPointAcceleration::QuasiNewton`,",
+             "factorisation. The quasi-Newton candidate (`AccelerationMethod::QuasiNewton`,",
              "`QuasiNewtonAcceleration`) takes L-BFGS steps on the refinement's energy with the global",
              "solve as the initial inverse Hessian (Liu, Bouaziz and Kavan 2017), five curvature pairs and",
              "the same safeguard as Anderson's, against Anderson acceleration (history 5, the default's).",
+             "Its products with the global matrix run on one thread, Anderson's passes on every core.",
              "`CompareAccelerations` runs each pair in one process: RMS edge error at t = 0.5 and the",
              "median frame time of five frames, in ms, plain / Anderson / quasi-Newton, and quasi-Newton's",
              "over Anderson's.", "",
              "| mesh | N | RMS plain / AA / QN | frame ms plain / AA / QN | QN / AA: RMS | QN / AA: time |",
              "|---|---|---|---|---|---|"]
-    worse = []
     for m in meshes:
         for n in counts:
             got = [at.get((m, a, n)) for a, _ in ACCELERATORS]
             if None in got:
                 continue
             plain, anderson, quasi = got
-            worse.append(quasi["rms"] / anderson["rms"])
             lines.append("| %s | %d | %.4g / %.4g / %.4g | %.3g / %.3g / %.3g | %.3f | %.3f |" % (
                 m, n, plain["rms"], anderson["rms"], quasi["rms"], plain["frame_ms"], anderson["frame_ms"],
                 quasi["frame_ms"], quasi["rms"] / anderson["rms"], quasi["frame_ms"] / anderson["frame_ms"]))
@@ -84,7 +83,8 @@ def section(rows):
                    "quasi-Newton is at least as accurate there: it would be a candidate for the default.")
         lines += ["", "At the default's 10 iterations quasi-Newton's error is %.2f to %.2f times Anderson's, and each" % (
                       min(at10), max(at10)),
-                  "of its steps costs more (two products with the global matrix beside the solve): " + verdict]
+                  "of its steps costs more (two products with the global matrix beside the solve; the frame",
+                  "times are medians of five frames, within about 15%): " + verdict]
     if at30:
         lines.append("At 30 iterations its error is %.2f to %.2f times Anderson's." % (min(at30), max(at30)))
     return lines

@@ -3,7 +3,7 @@
 // local step and one global solve): from the iterates and their images it
 // proposes the next iterate, which the refinement keeps unless it raises
 // the energy (the safeguard, IsometricRefinement.cxx), falling back on the
-// plain image. Chosen once per frame from RefinementOptions::Accelerator.
+// plain image. Chosen once per frame from RefinementOptions::Acceleration.
 #ifndef imorph_FixedPointAccelerator_h
 #define imorph_FixedPointAccelerator_h
 

@@ -35,7 +35,7 @@ inline void FitInPlane(const Eigen::Vector2d (&target)[3], const Eigen::Vector2d
   // care for the extremes costs time in the innermost loop).
   const double r2 = cosSum * cosSum + sinSum * sinSum;
   const double inverseR = r2 > 0.0 ? 1.0 / std::sqrt(r2) : 0.0;
-  const double co = r2 > 0.0 ? cosSum * inverseR : 1.0, si = sinSum * inverseR;
+  const double co = r2 > 0.0 ? cosSum * inverseR : 1.0, si = r2 > 0.0 ? sinSum * inverseR : 0.0;
   for (int k = 0; k < 3; ++k)
   {
     const double ex = co * target[k].x() - si * target[k].y();
@@ -56,11 +56,11 @@ inline void FitInPlane(const Eigen::Vector2d (&target)[3], const Eigen::Vector2d
 // first edge within 1e-6 of the plane's normal, or a pull that cancels the
 // triangle's normal): the general fit then takes the triangle.
 inline bool FitPulled(const Eigen::Vector2d (&target)[3], const Vec3& first, const Vec3& across, const Vec3& nc,
-  double area2, double a2, const Vec3& pull, Points& edges, int column, double& energy)
+  double twiceArea, double a2, const Vec3& pull, Points& edges, int column, double& energy)
 {
-  const Vec3 pulled = nc + area2 * pull;
+  const Vec3 pulled = nc + twiceArea * pull;
   const double pulled2 = pulled.squaredNorm();
-  if (!(pulled2 > 1e-12 * area2 * area2))
+  if (!(pulled2 > 1e-12 * twiceArea * twiceArea))
   {
     return false;
   }
@@ -69,13 +69,17 @@ inline bool FitPulled(const Eigen::Vector2d (&target)[3], const Vec3& first, con
   const double inversePulled2 = 1.0 / pulled2, inversePulled = std::sqrt(inversePulled2);
   const Vec3 n = inversePulled * pulled;
   const double firstAlong = first.dot(pulled), acrossAlong = across.dot(pulled);
-  const double along2 = a2 - firstAlong * firstAlong * inversePulled2;
+  // The first edge's component along `pulled` as a multiple of it: formed
+  // before it is squared, so that nothing reaches the sixth power of the
+  // coordinates' scale.
+  const double alongPulled = firstAlong * inversePulled2;
+  const double along2 = a2 - firstAlong * alongPulled;
   if (!(along2 > 1e-12 * a2))
   {
     return false;
   }
   const double along = std::sqrt(along2);
-  const Vec3 u = (1.0 / along) * (first - (firstAlong * inversePulled2) * pulled);
+  const Vec3 u = (1.0 / along) * (first - alongPulled * pulled);
   const double firstOff = firstAlong * inversePulled, acrossOff = acrossAlong * inversePulled;
   const Vec3 v = n.cross(u);
   const Eigen::Vector2d c2(across.dot(u), across.dot(v));
@@ -126,13 +130,13 @@ double LocalStepAt(const MeshTopology& topo, const Points& shapes, const Points&
       const Vec3 across = x.col(c[2]) - x.col(c[0]);
       const Vec3 nc = first.cross(across);
       const double a2 = first.squaredNorm(), nc2 = nc.squaredNorm();
-      const double inverseA = 1.0 / std::sqrt(a2), inverseArea2 = 1.0 / std::sqrt(nc2);
+      const double inverseA = 1.0 / std::sqrt(a2), inverseTwiceArea = 1.0 / std::sqrt(nc2);
       double e = 0.0;
       // The frame below takes nc as perpendicular to the first edge, true to
       // round-off only while the triangle is not flat: below a sine of 1e-6
       // between its edges (or an edge length times twice the area below
       // 1e-300, or either zero) the general fit re-orthogonalises instead.
-      const bool flat = !(nc2 > 1e-12 * a2 * across.squaredNorm() && inverseA * inverseArea2 < 1e300);
+      const bool flat = !(nc2 > 1e-12 * a2 * across.squaredNorm() && inverseA * inverseTwiceArea < 1e300);
       if (!pull && !flat)
       {
         // The plane is the current triangle's own: in the frame u along its
@@ -140,12 +144,12 @@ double LocalStepAt(const MeshTopology& topo, const Points& shapes, const Points&
         // (-b, -h), so the fit needs no projections.
         const double a = a2 * inverseA;
         const Vec3 u = inverseA * first;
-        const Vec3 v = (inverseA * inverseArea2) * nc.cross(first);
-        const double b = first.dot(across) * inverseA, h = nc2 * inverseArea2 * inverseA;
+        const Vec3 v = (inverseA * inverseTwiceArea) * nc.cross(first);
+        const double b = first.dot(across) * inverseA, h = nc2 * inverseTwiceArea * inverseA;
         const Eigen::Vector2d current[3] = { { a, 0.0 }, { b - a, h }, { -b, -h } };
         FitInPlane(target, current, u, v, edges, 3 * g, e);
       }
-      else if (flat || !FitPulled(target, first, across, nc, nc2 * inverseArea2, a2,
+      else if (flat || !FitPulled(target, first, across, nc, nc2 * inverseTwiceArea, a2,
                          options.NormalWeight * normals.col(g), edges, 3 * g, e))
       {
         const Vec3 current3[3] = { first, x.col(c[2]) - x.col(c[1]), -across };
@@ -201,7 +205,7 @@ double RelativeResidual(const MeshTopology& topo, const Eigen::VectorXd& lengths
 std::unique_ptr<FixedPointAccelerator> MakeAccelerator(
   const MeshTopology& topo, const DeformationGradientMorph& start, const RefinementOptions& options)
 {
-  if (options.Acceleration == FixedPointAcceleration::QuasiNewton)
+  if (options.Acceleration == AccelerationMethod::QuasiNewton)
   {
     return std::make_unique<QuasiNewtonAcceleration>(
       options.AccelerationHistory, topo, start.Stitcher().EdgeWeights());
@@ -227,16 +231,11 @@ RefinementReport Refine(const MeshTopology& topo, const DeformationGradientMorph
   Points& g = workspace.Image;
   edges.resize(3, 3 * m);
   const bool accelerate = options.AccelerationHistory > 0;
-  if (accelerate && !workspace.Accelerator)
-  {
-    workspace.Accelerator = MakeAccelerator(topo, start, options);
-  }
-  FixedPointAccelerator* accelerator = workspace.Accelerator.get();
-  if (accelerator)
-  {
-    accelerator->Restart();
-  }
-  bool accelerated = false; // whether x is a combination, not a plain image
+  // Made here, for this mesh and these options (its storage is allocated
+  // at its first step).
+  const std::unique_ptr<FixedPointAccelerator> accelerator =
+    accelerate ? MakeAccelerator(topo, start, options) : nullptr;
+  bool accelerated = false; // whether x is a proposal, not a plain image
   double accepted = std::numeric_limits<double>::infinity();
   // The first step fits lengths alone; the pull of the others is the
   // option's weight times that step's residual (RelativeResidual).
@@ -248,7 +247,7 @@ RefinementReport Refine(const MeshTopology& topo, const DeformationGradientMorph
     double e = LocalStepAt(topo, shapes, normals, step, x, edges);
     if (accelerated && e > accepted)
     {
-      accelerator->LastImage(x); // the plain image the combination replaced
+      accelerator->LastImage(x); // the plain image the proposal replaced
       accelerator->Restart();
       e = LocalStepAt(topo, shapes, normals, step, x, edges);
       ++report.RejectedSteps;
@@ -262,11 +261,11 @@ RefinementReport Refine(const MeshTopology& topo, const DeformationGradientMorph
     g = x; // the anchored points
     start.Stitcher().StitchEdges(topo, edges, g);
     place(g);
-    // The first step's pair stays out of the combinations: the start is
-    // not an iterate of this map (its residual is the stitching's, all over
-    // the mesh, not the slow smooth error), and combinations that include
-    // it converge more slowly (on the horse, at 10 iterations, a 1% larger
-    // error).
+    // The first step's pair stays out of the accelerator's history: the
+    // start is not an iterate of this map (its residual is the stitching's,
+    // all over the mesh, not the slow smooth error), and Anderson's
+    // combinations that include it converge more slowly (on the horse, at
+    // 10 iterations, a 1% larger error).
     accelerated = accelerate && iteration >= 1 && iteration + 1 < options.Iterations && accelerator->Accelerate(x, g);
     x.swap(g);
     if (workspace.AfterStep)
@@ -282,7 +281,7 @@ RefinementReport RefineTowardShapeSpace(const MeshTopology& topo, const Deformat
   const Eigen::VectorXd& lengths, const Points& normals, double t, const RefinementOptions& options,
   Points& x, RefinementWorkspace* workspace)
 {
-  RefinementWorkspace own(options); // empty until used
+  RefinementWorkspace own; // empty until used
   return Refine(topo, start, lengths, normals, options, x, workspace ? *workspace : own,
     [&](Points& y) { start.MoveCentroidsOntoLinearPath(t, y); });
 }
@@ -291,7 +290,7 @@ RefinementReport RefineFromDeformationGradient(const MeshTopology& topo, const D
   const Eigen::VectorXd& lengths, const Points& normals, double t, const RefinementOptions& options, Points& x,
   RefinementWorkspace* workspace)
 {
-  RefinementWorkspace own(options);
+  RefinementWorkspace own;
   RefinementWorkspace& used = workspace ? *workspace : own;
   start.Evaluate(topo, t, x, used.Edges);
   return RefineTowardShapeSpace(topo, start, lengths, normals, t, options, x, &used);
@@ -301,7 +300,7 @@ RefinementReport RefineKeepingCentroids(const MeshTopology& topo, const Deformat
   const Eigen::VectorXd& lengths, const RefinementOptions& options, Points& x, RefinementWorkspace* workspace)
 {
   const Points centroids = start.CentroidsOf(x);
-  RefinementWorkspace own(options);
+  RefinementWorkspace own;
   return Refine(topo, start, lengths, Points(), options, x, workspace ? *workspace : own,
     [&](Points& y) { start.MoveCentroidsTo(centroids, y); });
 }

@@ -8,7 +8,7 @@
 // and a 2D Procrustes angle); optionally the plane is pulled toward the
 // SLERP of the triangle's normals. Global: one back-substitution of the
 // factorised Poisson system, then the centroids on their linear path. The
-// steps are Anderson-accelerated, with a safeguard that keeps the energy
+// steps are accelerated (Anderson's, or quasi-Newton), with a safeguard that keeps the energy
 // from rising (Refine in the .cxx). At
 // t = 0 and t = 1 every iteration is a fixed point; nothing depends on
 // previously computed frames.
@@ -19,13 +19,12 @@
 #include "FixedPointAccelerator.h"
 
 #include <functional>
-#include <memory>
 #include <vector>
 
 namespace imorph
 {
 /// How the refinement's steps are accelerated (with a history above 0).
-enum class FixedPointAcceleration
+enum class AccelerationMethod
 {
   /// Anderson acceleration (AndersonAcceleration): the default.
   Anderson,
@@ -50,8 +49,8 @@ struct RefinementOptions
   /// Past steps the acceleration uses (0: plain local/global
   /// iterations, as in the classic as-rigid-as-possible solver).
   int AccelerationHistory = 5;
-  /// What combines them.
-  FixedPointAcceleration Acceleration = FixedPointAcceleration::Anderson;
+  /// What proposes the accelerated steps from them.
+  AccelerationMethod Acceleration = AccelerationMethod::Anderson;
   /// Weight of the pull of each triangle's plane toward the SLERP of its
   /// normals, times the first step's residual relative to the target
   /// lengths (0: none), so the first step is never pulled (nor, with one
@@ -81,16 +80,14 @@ struct RefinementReport
 };
 
 /// Storage for one frame's iterations: the triangles' fitted edges (the
-/// start's too), the image of each step and the acceleration's history
-/// (made at the first step, for the options' FixedPointAcceleration).
-/// Made once per frame, not per step: at a million triangles each step
-/// would otherwise map 100 MB afresh. Not kept between frames, whose
-/// measures and output would then come on top of it (the peak memory).
+/// start's too) and the image of each step (the acceleration's history is
+/// made by each refinement, for its options and mesh). Made once per frame,
+/// not per step: at a million triangles each step would otherwise map
+/// 100 MB afresh. Not kept between frames, whose measures and output would
+/// then come on top of it (the peak memory).
 struct RefinementWorkspace
 {
-  explicit RefinementWorkspace(const RefinementOptions&) {}
   Points Edges, Image;
-  std::unique_ptr<FixedPointAccelerator> Accelerator;
   /// Called after each step with the share of the iterations done, for the
   /// progress bar: a long refinement (the middle frame's, or many
   /// iterations on a large mesh) must show it moves and honour an abort,

@@ -3,11 +3,14 @@
 // solve as the initial inverse Hessian, so that each step reuses its
 // factorisation (Liu, Bouaziz and Kavan, "Quasi-Newton Methods for Real-Time
 // Simulation of Hyperelastic Materials", ACM TOG 2017). With the rotations
-// at their best, the energy's gradient is 2 (L x - b), L the global
-// solve's matrix and b its right-hand side from the fitted edges, so the
-// plain step's residual f = G(x) - x is the gradient preconditioned by
-// (2 L)^-1: the curvature pairs are the iterates' changes s and the
-// residuals' changes, with products in L's metric. The candidate the
+// at their best, the gradient of the energy the global solve minimises is
+// 2 (L x - b), L the solve's matrix and b its right-hand side from the
+// fitted edges, so the plain step's residual f = G(x) - x is the gradient
+// preconditioned by (2 L)^-1: the curvature pairs are the iterates' changes
+// s and the residuals' changes, with products in L's metric. (With a
+// normal pull, or weights that differ from edge to edge, f is that only
+// approximately; the refinement's safeguard still keeps the energy from
+// rising.) The candidate the
 // benchmark report measures against Anderson acceleration, which it does not
 // beat; kept so that the comparison can be rerun. Sums run in a fixed order
 // on one thread: the result never depends on the thread count.
@@ -42,7 +45,7 @@ private:
   {
     Points Step, ResidualChange; // s and the change of f
     Points StepL, ResidualChangeL; // L s and L times the change of f
-    double Curvature = 0.0;        // the change of f . L s: negative where the energy curves up
+    double Curvature = 0.0;        // the change of f . L s, -y.s / 2 for the gradient's change y: negative where the energy curves up
   };
 
   int History;

@@ -30,7 +30,7 @@ void RefinedMethod::Setup(const PosePair& poses, const ProgressCallback& progres
   {
     const ShapeSpacePoint& s =
       this->Options.NormalWeight > 0.0 ? this->Encoded.At(0.5) : this->Encoded.LengthsAt(0.5);
-    RefinementWorkspace workspace(this->Options);
+    RefinementWorkspace workspace;
     workspace.AfterStep = [&](double done) { ReportProgress(progress, 0.6 + 0.4 * done); };
     this->Middle.Setup(topo, this->Gradient, s.Lengths, s.Normals, 0.5 * (poses.Source + poses.Target),
       this->Options, workspace);
@@ -45,7 +45,7 @@ void RefinedMethod::Evaluate(double t, MorphFrame& frame, const ProgressCallback
     ? this->Encoded.At(t)
     : this->Encoded.LengthsAt(t);
   RefinementReport report;
-  RefinementWorkspace workspace(this->Options);
+  RefinementWorkspace workspace;
   workspace.AfterStep = [&](double done) { ReportProgress(progress, 0.4 + 0.6 * done); };
   if (this->FromShapeSpace)
   {

@@ -8,6 +8,7 @@
 // why Anderson is the default.
 #include "TestHelpers.h"
 
+#include <cmath>
 #include <string>
 
 using namespace imorph;
@@ -17,7 +18,7 @@ namespace
 MorphOptions QuasiNewton(int iterations)
 {
   MorphOptions options = test::RefinedOptions(iterations);
-  options.Refinement.Acceleration = FixedPointAcceleration::QuasiNewton;
+  options.Refinement.Acceleration = AccelerationMethod::QuasiNewton;
   return options;
 }
 }
@@ -75,6 +76,11 @@ int main()
     const std::string name = std::string(p.Name) + " N = 10, quasi-Newton";
     test::CheckAtMost(quasiNewton, p.Bound, name + ": RMS edge-length error");
     test::CheckAtMost(quasiNewton, 0.75 * plain, name + ": error at most 3/4 of the plain iteration's");
+    // The option takes effect: Anderson's steps, which would pass the bounds
+    // above, give another frame.
+    test::Check(std::abs(quasiNewton - anderson) > 0.05 * anderson,
+      name + ": its error differs from Anderson's (" + test::Num(anderson) + ") by more than 5%, got " +
+        test::Num(quasiNewton));
   }
   return test::Finish("TestQuasiNewton");
 }
