@@ -24,21 +24,6 @@
 
 using namespace imorph;
 
-namespace
-{
-double Statistic(const MorphFrame& frame, const std::string& name)
-{
-  for (const auto& s : frame.Statistics)
-  {
-    if (s.first == name)
-    {
-      return s.second;
-    }
-  }
-  return -1.0;
-}
-}
-
 int main(int argc, char* argv[])
 {
   if (argc != 4 && argc != 5)
@@ -82,8 +67,8 @@ int main(int argc, char* argv[])
         }
         std::nth_element(times.begin(), times.begin() + 2, times.end());
         std::printf("acceleration %s %s %d rms %.5g energy %.5g rejected %g frame_ms %.4g\n", argv[1], v.Name,
-          iterations, m.RelativeRmsLengthError, Statistic(half, "RefinementEnergy"),
-          Statistic(half, "RejectedAcceleratedSteps"), times[2]);
+          iterations, m.RelativeRmsLengthError, half.Statistic("RefinementEnergy"),
+          half.Statistic("RejectedAcceleratedSteps"), times[2]);
         std::fflush(stdout);
       }
     }

@@ -12,6 +12,8 @@ import csv
 import os
 import subprocess
 
+from csv_append import appending
+
 FIELDS = ["mesh", "accelerator", "iterations", "rms", "energy", "rejected", "frame_ms"]
 ACCELERATORS = [("plain", "plain"), ("anderson", "Anderson"), ("quasi-newton", "quasi-Newton")]
 
@@ -19,11 +21,7 @@ ACCELERATORS = [("plain", "plain"), ("anderson", "Anderson"), ("quasi-newton", "
 def measure(build, out_csv, pairs, run):
     """pairs: (mesh, source, target); run: the driver's subprocess runner.
     Appends one row per mesh, accelerator and iteration count."""
-    new = not os.path.exists(out_csv)
-    with open(out_csv, "a", newline="") as f:
-        w = csv.writer(f)
-        if new:
-            w.writerow(FIELDS)
+    with appending(out_csv, FIELDS) as (f, w):
         for mesh, source, target in pairs:
             out = run([os.path.join(build, "bin", "CompareAccelerations"), mesh, source, target],
                       stdout=subprocess.PIPE, text=True).stdout
@@ -31,7 +29,8 @@ def measure(build, out_csv, pairs, run):
                 p = line.split()
                 if p and p[0] == "acceleration":
                     v = dict(zip(p[4::2], p[5::2]))  # the "name value" pairs after the iterations
-                    w.writerow([p[1], p[2], p[3], v["rms"], v["energy"], v["rejected"], v["frame_ms"]])
+                    w.writerow(dict(zip(FIELDS, [p[1], p[2], p[3], v["rms"], v["energy"], v["rejected"],
+                                                 v["frame_ms"]])))
             f.flush()
 
 

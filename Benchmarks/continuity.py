@@ -10,6 +10,8 @@ import csv
 import os
 import subprocess
 
+from csv_append import appending
+
 # The methods measured, as MeasureContinuity names them, with their labels.
 METHODS = [("Refined", "Refined (default)"), ("RefinedPlain", "Refined, its iterations not accelerated"),
            ("RefinedPlain30", "Refined, 30 iterations not accelerated"),
@@ -30,11 +32,7 @@ TREE_BOUND = 2.0
 def measure(build, out_csv, pairs, run):
     """pairs: (mesh, source, target); run: the driver's subprocess runner.
     Appends one row per mesh, method and k."""
-    new = not os.path.exists(out_csv)
-    with open(out_csv, "a", newline="") as f:
-        w = csv.writer(f)
-        if new:
-            w.writerow(FIELDS)
+    with appending(out_csv, FIELDS) as (f, w):
         for mesh, source, target in pairs:
             out = run([os.path.join(build, "bin", "MeasureContinuity"), mesh, source, target] +
                       [m for m, _ in METHODS], stdout=subprocess.PIPE, text=True).stdout
@@ -48,10 +46,10 @@ def measure(build, out_csv, pairs, run):
                 if p and p[0] in ("continuity", "source_continuity"):
                     v = dict(zip(p[4::2], p[5::2]))  # the "name value" pairs after the k
                     target = p[0] == "continuity"
-                    w.writerow([p[1], p[2], p[3], v["ratio"], v["max_point_change"], v["worst_seed"],
-                                accuracy.get(p[2], ""), "target" if target else "source",
-                                v.get("pose_growth", ""), v.get("output_growth", ""), v.get("odd_ratio", ""),
-                                v.get("even_ratio", ""), radius if target else ""])
+                    w.writerow(dict(zip(FIELDS, [
+                        p[1], p[2], p[3], v["ratio"], v["max_point_change"], v["worst_seed"], accuracy.get(p[2], ""),
+                        "target" if target else "source", v.get("pose_growth", ""), v.get("output_growth", ""),
+                        v.get("odd_ratio", ""), v.get("even_ratio", ""), radius if target else ""])))
             f.flush()
 
 

@@ -11,6 +11,8 @@ import re
 from statistics import median
 import subprocess
 
+from csv_append import appending
+
 FIELDS = ["ranks", "threads", "frames", "setups", "seconds", "fps"]
 # (ranks, threads per rank); 0 threads: every core.
 SETUPS = [(1, 1), (2, 1), (1, 0)]
@@ -34,11 +36,7 @@ def measure(build, root, out_csv, poses, env, run):
     """Runs every setup ROUNDS times, appending one row per run to out_csv."""
     plugin = os.path.join(build, "lib", "paraview-5.11", "plugins", "IsometricMorph", "IsometricMorph.so")
     example = os.path.join(root, "Examples", "frames_in_parallel.py")
-    new = not os.path.exists(out_csv)
-    with open(out_csv, "a", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=FIELDS)
-        if new:
-            w.writeheader()
+    with appending(out_csv, FIELDS) as (f, w):
         for _ in range(ROUNDS):
             for ranks, threads in SETUPS:
                 here = dict(env)

@@ -40,6 +40,27 @@ inline FrameMetrics MetricsAtHalf(const PlyMesh& a, const PlyMesh& b, const Morp
   return MeasureFrame(core.Topology(), core.Source(), core.AlignedTarget(), core.Evaluate(0.5).Positions, 0.5);
 }
 
+/// The frame at t = 0.5 of the morph from a to b with `options` must be
+/// bit-identical after the frame at t = 0.2 and after t = 0.9 (a frame never
+/// depends on earlier frames), and on one thread of the local step or many.
+inline void CheckFrameDeterminism(
+  const PlyMesh& a, const PlyMesh& b, const MorphOptions& options, const std::string& label)
+{
+  IsometricMorphCore many, one;
+  many.Setup(a.X, b.X, a.Cells, options);
+  MorphOptions oneThread = options;
+  oneThread.Refinement.Threads = 1;
+  one.Setup(a.X, b.X, a.Cells, oneThread);
+  many.Evaluate(0.2);
+  const Points afterLow = many.Evaluate(0.5).Positions;
+  many.Evaluate(0.9);
+  const Points afterHigh = many.Evaluate(0.5).Positions;
+  Check((afterLow.array() == afterHigh.array()).all(),
+    label + ": t = 0.5 after t = 0.2 and after t = 0.9: bit-identical");
+  Check((afterLow.array() == one.Evaluate(0.5).Positions.array()).all(),
+    label + ": one thread or many: bit-identical");
+}
+
 inline std::string DataFile(const std::string& name)
 {
   return std::string(ISOMETRICMORPH_DATA_DIR) + "/" + name;

@@ -39,21 +39,7 @@ int main()
   }
 
   // Determinism: the same frame after other frames, and on one thread.
-  {
-    IsometricMorphCore a, b;
-    a.Setup(horse.X, gallop.X, horse.Cells, QuasiNewton(10));
-    MorphOptions oneThread = QuasiNewton(10);
-    oneThread.Refinement.Threads = 1;
-    b.Setup(horse.X, gallop.X, horse.Cells, oneThread);
-    a.Evaluate(0.2);
-    const Points afterLow = a.Evaluate(0.5).Positions;
-    a.Evaluate(0.9);
-    const Points afterHigh = a.Evaluate(0.5).Positions;
-    test::Check((afterLow.array() == afterHigh.array()).all(),
-      "quasi-Newton: t = 0.5 after t = 0.2 and after t = 0.9: bit-identical");
-    test::Check((afterLow.array() == b.Evaluate(0.5).Positions.array()).all(),
-      "quasi-Newton: one thread or many: bit-identical");
-  }
+  test::CheckFrameDeterminism(horse, gallop, QuasiNewton(10), "quasi-Newton");
 
   // It accelerates: measured 0.00338 (hand) and 0.00365 (horse) at 10
   // iterations, against plain 0.00547 and 0.00513, Anderson 0.00294 and 0.00327.

@@ -241,21 +241,7 @@ int main()
 
   // Determinism: t = 0.5 is the same whatever came before, and whatever the
   // number of threads of the local step; with the middle frame too.
-  for (const MorphOptions& options : { Refined(5), middle })
-  {
-    IsometricMorphCore a, b;
-    a.Setup(horse.X, gallop.X, horse.Cells, options);
-    MorphOptions oneThread = options;
-    oneThread.Refinement.Threads = 1;
-    b.Setup(horse.X, gallop.X, horse.Cells, oneThread);
-    a.Evaluate(0.2);
-    const Points afterLow = a.Evaluate(0.5).Positions;
-    a.Evaluate(0.9);
-    const Points afterHigh = a.Evaluate(0.5).Positions;
-    const Points single = b.Evaluate(0.5).Positions;
-    test::Check((afterLow.array() == afterHigh.array()).all(),
-      "t = 0.5 after t = 0.2 and after t = 0.9: bit-identical");
-    test::Check((afterLow.array() == single.array()).all(), "one thread or many: bit-identical");
-  }
+  test::CheckFrameDeterminism(horse, gallop, Refined(5), "N = 5");
+  test::CheckFrameDeterminism(horse, gallop, middle, "N = 4 from a middle frame of 12");
   return test::Finish("TestRefinement");
 }
