@@ -10,7 +10,7 @@ vtk_module_autoinit(TARGETS MorphBenchmark MODULES VTK::IOPLY)
 # silently break.
 if (BUILD_TESTING)
   isometricmorph_add_checked_test(NAME Benchmark.Quick
-    EXPECT "benchmark: 16 results parsed, 2 scaling rounds, 60 continuity rows, 2 cost rounds, 12 acceleration rows"
+    EXPECT "benchmark: 16 results parsed, 2 scaling rounds, 60 continuity rows, 2 cost rounds, 12 acceleration rows, 38 coarse-start rows"
     COMMAND "${SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/benchmark.py" --quick
       --build "${PROJECT_BINARY_DIR}" --data "${PROJECT_SOURCE_DIR}/Data"
       --out "${CMAKE_CURRENT_BINARY_DIR}/quick")
@@ -38,3 +38,9 @@ target_include_directories(CompareAccelerations PRIVATE "${PROJECT_SOURCE_DIR}/T
 add_executable(IsometryExcess IsometryExcess.cxx)
 target_link_libraries(IsometryExcess PRIVATE IsometricMorphCore IsometricMorphMetrics)
 target_include_directories(IsometryExcess PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Core") # PlyMesh.h
+
+# The coarse-to-fine start against the default's (issue 15's candidate).
+add_executable(CompareCoarseStart CompareCoarseStart.cxx)
+target_link_libraries(CompareCoarseStart PRIVATE IsometricMorphCore IsometricMorphMetrics
+  VTK::FiltersCore VTK::CommonCore VTK::CommonDataModel)
+target_include_directories(CompareCoarseStart PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Core") # PlyMesh.h

@@ -10,9 +10,8 @@ frame time, all in one process per pair so that the times compare.
 """
 import csv
 import os
-import subprocess
 
-from csv_append import appending
+from csv_append import collect_tool_lines
 
 FIELDS = ["mesh", "accelerator", "iterations", "rms", "energy", "rejected", "frame_ms"]
 ACCELERATORS = [("plain", "plain"), ("anderson", "Anderson"), ("quasi-newton", "quasi-Newton")]
@@ -21,17 +20,8 @@ ACCELERATORS = [("plain", "plain"), ("anderson", "Anderson"), ("quasi-newton", "
 def measure(build, out_csv, pairs, run):
     """pairs: (mesh, source, target); run: the driver's subprocess runner.
     Appends one row per mesh, accelerator and iteration count."""
-    with appending(out_csv, FIELDS) as (f, w):
-        for mesh, source, target in pairs:
-            out = run([os.path.join(build, "bin", "CompareAccelerations"), mesh, source, target],
-                      stdout=subprocess.PIPE, text=True).stdout
-            for line in out.splitlines():
-                p = line.split()
-                if p and p[0] == "acceleration":
-                    v = dict(zip(p[4::2], p[5::2]))  # the "name value" pairs after the iterations
-                    w.writerow(dict(zip(FIELDS, [p[1], p[2], p[3], v["rms"], v["energy"], v["rejected"],
-                                                 v["frame_ms"]])))
-            f.flush()
+    collect_tool_lines(out_csv, FIELDS, os.path.join(build, "bin", "CompareAccelerations"), pairs, run,
+                       "acceleration", 3)
 
 
 def read(path):

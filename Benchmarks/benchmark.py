@@ -8,13 +8,15 @@ peak memory is its own), collects the CSV rows and writes the report
 
 --report-only CSV regenerates the report from an existing results file (and
 the scaling rounds, frames in parallel, continuity, cost rounds and the
-accelerations compared from scaling.csv, parallel.csv, continuity.csv,
-cost.csv and accelerations.csv beside it, when present). --parallel-frames
+accelerations and the coarse starts compared from scaling.csv,
+parallel.csv, continuity.csv, cost.csv, accelerations.csv and coarse.csv
+beside it, when present). --parallel-frames
 reruns only the frames in parallel (parallel_frames.py), --continuity only
 the continuity measures (continuity.py), --cost only the adjacent rounds of
 the default's cost against plain N = 5 (cost_rounds.py), --accelerations
-only Anderson against quasi-Newton steps (accelerations.py), and
-regenerates the report with them.
+only Anderson against quasi-Newton steps (accelerations.py), --coarse only
+the coarse-to-fine starts (coarse_start.py), and regenerates the report with
+them.
 --refined-variants N:H:W[:M],... measures only those Refined variants on the real
 pairs and puts their rows in place of the same variants' in results.csv.
 
@@ -31,6 +33,7 @@ import subprocess
 import sys
 
 import accelerations
+import coarse_start
 import continuity
 import cost_rounds
 import parallel_frames
@@ -722,7 +725,7 @@ def draw_plots(rows, meshes, real, report_dir):
 
 
 def write_report(rows, report_dir, command, rounds=None, parallel=None, continuity_rows=None, cost=None,
-                 acceleration_rows=None):
+                 acceleration_rows=None, coarse_rows=None):
     """Writes REPORT.md and its plots from the rows; returns the targets missed."""
     os.makedirs(report_dir, exist_ok=True)
     meshes = []
@@ -743,6 +746,8 @@ def write_report(rows, report_dir, command, rounds=None, parallel=None, continui
     lines += quality_sections(rows, meshes, real)
     if acceleration_rows:
         lines += accelerations.section(acceleration_rows)
+    if coarse_rows:
+        lines += coarse_start.section(coarse_rows)
     continuity_targets = []
     if continuity_rows:
         continuity_lines, continuity_targets = continuity.section(continuity_rows)
@@ -851,6 +856,9 @@ def main():
     p.add_argument("--accelerations", action="store_true",
                    help="only Anderson acceleration against quasi-Newton steps; the rest of the report from REPORT's "
                         "results.csv")
+    p.add_argument("--coarse", action="store_true",
+                   help="only the coarse-to-fine starts against the default's; the rest of the report from REPORT's "
+                        "results.csv")
     p.add_argument("--refined-variants", metavar="N:H:W[:M],...",
                    help="only these Refined variants (iterations, Anderson history, normal pull, middle-frame "
                         "iterations) on the real pairs; "
@@ -858,7 +866,8 @@ def main():
     a = p.parse_args()
     report = a.report or a.out
     real_pairs = [(m, os.path.join(a.shared, s), os.path.join(a.shared, t)) for m, s, t in REAL]
-    if a.report_only or a.parallel_frames or a.continuity or a.cost or a.accelerations or a.refined_variants:
+    if (a.report_only or a.parallel_frames or a.continuity or a.cost or a.accelerations or a.coarse
+            or a.refined_variants):
         csv_dir = os.path.dirname(os.path.abspath(a.report_only)) if a.report_only else report
         if a.refined_variants:
             if not os.path.exists(os.path.join(report, "results.csv")):
@@ -878,6 +887,8 @@ def main():
         if a.accelerations:
             rerun_part(a.out, report, "accelerations.csv",
                        lambda csv: accelerations.measure(a.build, csv, real_pairs, run))
+        if a.coarse:
+            rerun_part(a.out, report, "coarse.csv", lambda csv: coarse_start.measure(a.build, csv, real_pairs, run))
         if a.cost:
             rerun_part(a.out, report, "cost.csv",
                        lambda csv: cost_rounds.measure(a.build, csv, cost_pairs(a.shared, a.out, real_pairs), run))
@@ -887,7 +898,8 @@ def main():
                                            optional(parallel_frames.read, os.path.join(csv_dir, "parallel.csv")),
                                            optional(continuity.read, os.path.join(csv_dir, "continuity.csv")),
                                            optional(cost_rounds.read, os.path.join(csv_dir, "cost.csv")),
-                                           optional(accelerations.read, os.path.join(csv_dir, "accelerations.csv"))))
+                                           optional(accelerations.read, os.path.join(csv_dir, "accelerations.csv")),
+                                           optional(coarse_start.read, os.path.join(csv_dir, "coarse.csv"))))
     os.makedirs(a.out, exist_ok=True)
     results = os.path.join(a.out, "results.csv")
     scaling = os.path.join(a.out, "scaling.csv")
@@ -895,7 +907,8 @@ def main():
     smooth = os.path.join(a.out, "continuity.csv")
     cost = os.path.join(a.out, "cost.csv")
     accelerated = os.path.join(a.out, "accelerations.csv")
-    for stale in (results, scaling, parallel, smooth, cost, accelerated):
+    coarse = os.path.join(a.out, "coarse.csv")
+    for stale in (results, scaling, parallel, smooth, cost, accelerated, coarse):
         if os.path.exists(stale):
             os.remove(stale)
     if a.quick:
@@ -915,6 +928,8 @@ def main():
                                             for m, s, t in QUICK[:1]], run, rounds=2)
         accelerations.measure(a.build, accelerated, [(m, os.path.join(a.data, s), os.path.join(a.data, t))
                                                      for m, s, t in QUICK[:1]], run)
+        coarse_start.measure(a.build, coarse, [(m, os.path.join(a.data, s), os.path.join(a.data, t))
+                                               for m, s, t in QUICK[:1]], run)
     else:
         for mesh, source, target in real_pairs:
             for meth in METHODS:
@@ -938,6 +953,7 @@ def main():
         continuity.measure(a.build, smooth, real_pairs, run)
         cost_rounds.measure(a.build, cost, cost_pairs(a.shared, a.out, real_pairs), run)
         accelerations.measure(a.build, accelerated, real_pairs, run)
+        coarse_start.measure(a.build, coarse, real_pairs, run)
     rows = read_rows(results)
     expected = {(m, meth) for m, _, _ in (QUICK if a.quick else REAL) for meth in METHODS}
     missing = expected - {(r["mesh"], r["method"]) for r in rows}
@@ -948,14 +964,16 @@ def main():
     smooth_rows = optional(continuity.read, smooth) or []
     cost_read = cost_rounds.read(cost)
     acceleration_rows = accelerations.read(accelerated)
+    coarse_rows = coarse_start.read(coarse)
     missed = write_report(rows, report, "./run.sh bench", rounds, optional(parallel_frames.read, parallel), smooth_rows,
-                          cost_read, acceleration_rows)
+                          cost_read, acceleration_rows, coarse_rows)
     if not a.quick:
-        for done in (results, scaling, parallel, smooth, cost, accelerated):
+        for done in (results, scaling, parallel, smooth, cost, accelerated, coarse):
             shutil.copy(done, os.path.join(report, os.path.basename(done)))
     print("benchmark: %d results parsed, %d scaling rounds, %d continuity rows, %d cost rounds, %d acceleration rows, "
-          "%d targets missed" % (len(rows), len(rounds), len(smooth_rows), sum(len(v) for v in cost_read[0].values()),
-                                 len(acceleration_rows), len(missed)))
+          "%d coarse-start rows, %d targets missed" % (
+              len(rows), len(rounds), len(smooth_rows), sum(len(v) for v in cost_read[0].values()),
+              len(acceleration_rows), len(coarse_rows), len(missed)))
     if a.quick:
         # Three frames of small meshes on a loaded machine: the targets are
         # printed, but only the full run is held to them.

@@ -1,8 +1,10 @@
 """Appending the benchmark's rows to a CSV file that a part of the benchmark
-fills run after run: the header only when the file is new."""
+fills run after run (the header only when the file is new), and the rows of
+the measuring tools that print one line per result."""
 import contextlib
 import csv
 import os
+import subprocess
 
 
 @contextlib.contextmanager
@@ -15,3 +17,19 @@ def appending(path, fields):
         if new:
             w.writeheader()
         yield f, w
+
+
+def collect_tool_lines(out_csv, fields, tool, pairs, run, tag, positional):
+    """Runs `tool` MESH SOURCE TARGET per pair (through `run`, the driver's
+    subprocess runner) and appends a row per output line that starts with
+    `tag`: its next `positional` words are the first fields, and the
+    "name value" pairs after them give the rest."""
+    with appending(out_csv, fields) as (f, w):
+        for mesh, source, target in pairs:
+            out = run([tool, mesh, source, target], stdout=subprocess.PIPE, text=True).stdout
+            for line in out.splitlines():
+                p = line.split()
+                if p and p[0] == tag:
+                    v = dict(zip(p[1 + positional::2], p[2 + positional::2]))
+                    w.writerow(dict(zip(fields, p[1:1 + positional] + [v[k] for k in fields[positional:]])))
+            f.flush()
