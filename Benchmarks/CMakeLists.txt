@@ -10,7 +10,7 @@ vtk_module_autoinit(TARGETS MorphBenchmark MODULES VTK::IOPLY)
 # silently break.
 if (BUILD_TESTING)
   isometricmorph_add_checked_test(NAME Benchmark.Quick
-    EXPECT "benchmark: 16 results parsed, 2 scaling rounds, 60 continuity rows, 2 cost rounds, 12 acceleration rows, 38 coarse-start rows"
+    EXPECT "benchmark: 16 results parsed, 2 scaling rounds, 60 continuity rows, 2 cost rounds, 12 acceleration rows, 35 coarse-start rows"
     COMMAND "${SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/benchmark.py" --quick
       --build "${PROJECT_BINARY_DIR}" --data "${PROJECT_SOURCE_DIR}/Data"
       --out "${CMAKE_CURRENT_BINARY_DIR}/quick")

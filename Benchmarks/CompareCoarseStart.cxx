@@ -5,16 +5,19 @@
 // kinds of start for the default's iterations:
 // - gradient: the deformation-gradient frame (the default's start), at
 //   N = 0, 5, 6, ..., 20 iterations, the curve the others are timed against;
-// - smoothed-<s>: that frame plus the difference from the converged frame
-//   (300 iterations) smoothed over about s edge lengths, (I + s^2 L)^-1 with
-//   L the graph Laplacian: an oracle that shows which scales of the start's
-//   error the iterations are slow to remove (plain iterations too);
+// - converged: the same after 300 iterations, the floor of the oracles;
+// - smoothed-<s>: the start plus its difference from the converged frame
+//   smoothed with width s edge lengths, (I + s^2 L)^-1 with L the graph
+//   Laplacian (each edge once): an oracle that shows which scales of the
+//   start's error the iterations are slow to remove (plain iterations too);
 // - on a coarse mesh (the source decimated by vtkDecimatePro, points kept
 //   in place, so that both poses restrict to it), the displacement at its
-//   points extended to the fine mesh harmonically (the fine Laplacian's
+//   points extended to the fine mesh harmonically (the graph Laplacian's
 //   solve with them anchored): oracle-<r> to the converged frame, and
 //   coarse-<r>-<Nc> to the coarse mesh's own refined morph with Nc
-//   iterations, the candidate, whose time per frame is start_ms.
+//   iterations, rigidly fitted onto the start there, the candidate, whose
+//   time per frame is start_ms.
+// Times are medians of 5 runs.
 // Lines:
 //   coarse <mesh> <start> <accelerator> <N> rms <e> start_ms <s> fine_ms <f>
 //     points <p> triangles <t> setup_ms <ms>
@@ -27,6 +30,7 @@
 #include "IsometricRefinement.h"
 #include "MorphMetrics.h"
 #include "PlyMesh.h"
+#include "RigidAlignment.h"
 #include "ShapeSpaceEncoding.h"
 
 #include <vtkCellArray.h>
@@ -40,6 +44,7 @@
 
 #include <Eigen/SparseCholesky>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -56,6 +61,21 @@ using Clock = std::chrono::steady_clock;
 double MsSince(Clock::time_point since)
 {
   return std::chrono::duration<double, std::milli>(Clock::now() - since).count();
+}
+
+// The median time of 5 calls of f, in ms.
+template <typename F>
+double MedianMs(const F& f)
+{
+  std::vector<double> times;
+  for (int k = 0; k < 5; ++k)
+  {
+    const auto since = Clock::now();
+    f();
+    times.push_back(MsSince(since));
+  }
+  std::nth_element(times.begin(), times.begin() + 2, times.end());
+  return times[2];
 }
 
 // The mesh decimated by `reduction` (0.95: a twentieth of the triangles),
@@ -128,7 +148,8 @@ Points Restrict(const Points& x, const std::vector<int>& kept)
   return r;
 }
 
-// d smoothed over about s edges: (I + s^2 L)^-1 d, L the graph Laplacian.
+// d smoothed with width s edges: (I + s^2 L)^-1 d, L the graph Laplacian
+// with each edge once.
 Points Smoothed(const MeshTopology& topo, const Points& d, double s)
 {
   std::vector<Eigen::Triplet<double>> entries;
@@ -196,43 +217,53 @@ int main(int argc, char* argv[])
     };
     auto report = [&](const std::string& kind, const Points& from, double startMs, int iterations, int history,
                     const Level& level) {
-      const auto since = Clock::now();
-      const Points x = refined(from, iterations, history);
-      const double fineMs = MsSince(since);
+      Points x;
+      const double fineMs = MedianMs([&] { x = refined(from, iterations, history); });
       std::printf("coarse %s %s %s %d rms %.5g start_ms %.4g fine_ms %.4g points %zu triangles %zu setup_ms %.4g\n",
         name, kind.c_str(), history > 0 ? "AA5" : "plain", iterations,
         MeasureFrame(topo, x0, x1, x, t).RelativeRmsLengthError, startMs, fineMs, level.Points, level.Triangles,
         level.SetupMs);
       std::fflush(stdout);
     };
-    const Level fine;
+    const Level noLevel;
     const int history = options.Refinement.AccelerationHistory;
     const int iterations = options.Refinement.Iterations;
     for (int n = 0; n <= 20; n = n == 0 ? 5 : n + 1)
     {
-      report("gradient", start, 0.0, n, history, fine);
+      report("gradient", start, 0.0, n, history, noLevel);
     }
-    report("gradient", start, 0.0, iterations, 0, fine);
+    report("gradient", start, 0.0, iterations, 0, noLevel);
     const Points converged = refined(start, 300, history);
+    std::printf("coarse %s converged AA5 300 rms %.5g start_ms 0 fine_ms 0 points 0 triangles 0 setup_ms 0\n", name,
+      MeasureFrame(topo, x0, x1, converged, t).RelativeRmsLengthError);
     for (double s : { 1.0, 2.0, 4.0, 8.0, 16.0 })
     {
       const Points from = start + Smoothed(topo, converged - start, s);
       const std::string kind = "smoothed-" + std::to_string(static_cast<int>(s));
-      report(kind, from, 0.0, iterations, history, fine);
-      report(kind, from, 0.0, iterations, 0, fine);
+      report(kind, from, 0.0, iterations, history, noLevel);
+      report(kind, from, 0.0, iterations, 0, noLevel);
     }
     for (double reduction : { 0.8, 0.95 })
     {
       const auto since = Clock::now();
       std::vector<int> kept;
       const Triangles coarseCells = Decimate(x0, topo.Cells, reduction, kept);
-      std::vector<bool> anchored(topo.NumberOfPoints, false);
+      // The kept points, and any in no triangle (which has no equation).
+      std::vector<bool> anchored(topo.NumberOfPoints, true);
+      for (const Triangle& c : topo.Cells)
+      {
+        for (int v : c)
+        {
+          anchored[v] = false;
+        }
+      }
       for (int v : kept)
       {
         anchored[v] = true;
       }
       const LeastSquaresStitching harmonic(topo, anchored);
       const Points zeroEdges = Points::Zero(3, 3 * static_cast<Eigen::Index>(topo.Cells.size()));
+      const Points startAtKept = Restrict(start, kept);
       // The start plus the harmonic extension of its difference from `atKept`.
       auto corrected = [&](const Points& atKept) {
         Points d = Points::Zero(3, topo.NumberOfPoints);
@@ -252,6 +283,7 @@ int main(int argc, char* argv[])
       {
         const auto coarseSince = Clock::now();
         MorphOptions o = options;
+        o.Align = false; // the poses are the fine ones, aligned already
         o.Refinement.Iterations = coarseIterations[k];
         coarse[k].Setup(Restrict(x0, kept), Restrict(x1, kept), coarseCells, o);
         level.SetupMs += k == 0 ? MsSince(coarseSince) : 0.0;
@@ -260,13 +292,16 @@ int main(int argc, char* argv[])
       report("oracle-" + percent, corrected(Restrict(converged, kept)), 0.0, iterations, history, level);
       for (int k = 0; k < 2; ++k)
       {
-        const auto frameSince = Clock::now();
-        const Points from = corrected(coarse[k].Evaluate(t).Positions);
-        const double startMs = MsSince(frameSince);
-        for (int n : { 5, 10 })
-        {
-          report("coarse-" + percent + "-" + std::to_string(coarseIterations[k]), from, startMs, n, history, level);
-        }
+        // Fitted rigidly onto the start at the coarse points: what the two
+        // differ by as a whole is no error of the coarse morph's, and its
+        // harmonic extension would not be rigid.
+        Points from;
+        const double startMs = MedianMs([&] {
+          const Points coarseFrame = coarse[k].Evaluate(t).Positions;
+          from = corrected(AlignRigidly(coarseFrame, startAtKept).Apply(coarseFrame));
+        });
+        report("coarse-" + percent + "-" + std::to_string(coarseIterations[k]), from, startMs, iterations, history,
+          level);
       }
     }
   }

@@ -8,10 +8,9 @@ counts, with the plain iteration for reference: the RMS edge error at
 t = 0.5, the final energy, the steps the safeguard rejected, and the median
 frame time, all in one process per pair so that the times compare.
 """
-import csv
 import os
 
-from csv_append import collect_tool_lines
+from csv_append import collect_tool_lines, read_checked
 
 FIELDS = ["mesh", "accelerator", "iterations", "rms", "energy", "rejected", "frame_ms"]
 ACCELERATORS = [("plain", "plain"), ("anderson", "Anderson"), ("quasi-newton", "quasi-Newton")]
@@ -26,9 +25,8 @@ def measure(build, out_csv, pairs, run):
 
 def read(path):
     """The rows, numbers parsed; raises ValueError on a malformed row."""
-    with open(path) as f:
-        rows = [dict(r, iterations=int(r["iterations"]), rms=float(r["rms"]), energy=float(r["energy"]),
-                     rejected=float(r["rejected"]), frame_ms=float(r["frame_ms"])) for r in csv.DictReader(f)]
+    rows = read_checked(path, FIELDS, {"iterations": int, "rms": float, "energy": float, "rejected": float,
+                                       "frame_ms": float})
     names = {a for a, _ in ACCELERATORS}
     for r in rows:
         if r["accelerator"] not in names:

@@ -33,3 +33,23 @@ def collect_tool_lines(out_csv, fields, tool, pairs, run, tag, positional):
                     v = dict(zip(p[1 + positional::2], p[2 + positional::2]))
                     w.writerow(dict(zip(fields, p[1:1 + positional] + [v[k] for k in fields[positional:]])))
             f.flush()
+
+
+def read_checked(path, fields, numbers):
+    """The rows of `path` with the columns in `numbers` (name -> int or
+    float) parsed; raises ValueError when a column of `fields` is missing, a
+    row is short, or a number does not parse."""
+    with open(path) as f:
+        reader = csv.DictReader(f)
+        missing = [k for k in fields if k not in (reader.fieldnames or [])]
+        if missing:
+            raise ValueError("%s: no column %s" % (path, ", ".join(missing)))
+        rows = []
+        for row in reader:
+            if any(row[k] is None for k in fields):
+                raise ValueError("%s: line %d is short" % (path, reader.line_num))
+            try:
+                rows.append(dict(row, **{k: parse(row[k]) for k, parse in numbers.items()}))
+            except ValueError as e:
+                raise ValueError("%s: line %d: %s" % (path, reader.line_num, e))
+    return rows
