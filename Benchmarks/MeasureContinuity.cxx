@@ -9,13 +9,17 @@
 // and the same with the noise on the source (in a series of poses, each is
 // the source of a segment):
 //   source_continuity <mesh> <method> <k> ratio <r> max_point_change <c> worst_seed <s>
+// Each continues with where the largest move is, and how far the poses are
+// from isometric there: the largest factor by which an edge at that point
+// changes length from the source to the target (moved_point <p> stretch <f>).
 // Every line then gives the mean growth of the total edge length, the noisy
 // pose's and the output's (pose_growth <g> output_growth <h>); at k = 0.05
 // with the noise on the target, the largest, the change is also split into
 // its parts odd and even in the noise (odd_ratio <o> even_ratio <v>;
 // ContinuitySplit). First, the target's RMS distance from its centroid in
-// mean edge lengths, which a uniform growth moves its points by:
-//   pose <mesh> rms_radius <R>
+// mean edge lengths, which a uniform growth moves its points by, and the
+// 99th percentile over the edges of the factor by which each changes length:
+//   pose <mesh> rms_radius <R> stretch_99 <q>
 //
 //   MeasureContinuity MESH SOURCE.ply TARGET.ply [METHOD...]
 // METHOD: Linear, LeastSquares, LeastSquaresStableTree (the stable forest
@@ -27,8 +31,11 @@
 #include "Continuity.h"
 #include "MorphMetrics.h"
 #include "PlyMesh.h"
+#include "PoseGeometry.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <iostream>
 #include <string>
 #include <utility>
@@ -38,6 +45,20 @@ using namespace imorph;
 
 namespace
 {
+// Per edge, the factor by which it changes length between the poses (at
+// least 1; infinite where one length is 0 and the other not).
+std::vector<double> Stretches(const MeshTopology& topo, const Points& x0, const Points& x1)
+{
+  const Eigen::VectorXd l0 = EdgeLengths(topo, x0), l1 = EdgeLengths(topo, x1);
+  std::vector<double> f(l0.size(), 1.0);
+  for (Eigen::Index e = 0; e < l0.size(); ++e)
+  {
+    const double shorter = std::min(l0[e], l1[e]), longer = std::max(l0[e], l1[e]);
+    f[e] = longer == 0.0 ? 1.0 : shorter > 0.0 ? longer / shorter : std::numeric_limits<double>::infinity();
+  }
+  return f;
+}
+
 bool OptionsOf(const std::string& name, MorphOptions& o)
 {
   o = MorphOptions();
@@ -97,7 +118,25 @@ int main(int argc, char* argv[])
   try
   {
     const PlyMesh a = ReadPly(argv[2]), b = ReadPly(argv[3]);
-    std::printf("pose %s rms_radius %.4g\n", argv[1], RmsRadiusInEdges(b.X, b.Cells));
+    const MeshTopology topo = MeshTopology::Build(static_cast<int>(a.X.cols()), a.Cells);
+    const std::vector<double> stretch = Stretches(topo, a.X, b.X);
+    // Per point, the largest factor of its edges.
+    std::vector<double> pointStretch(a.X.cols(), 1.0);
+    for (size_t e = 0; e < topo.Edges.size(); ++e)
+    {
+      for (int v : topo.Edges[e])
+      {
+        pointStretch[v] = std::max(pointStretch[v], stretch[e]);
+      }
+    }
+    std::vector<double> sorted = stretch;
+    const size_t at99 = sorted.empty() ? 0 : std::min(sorted.size() - 1, sorted.size() * 99 / 100);
+    if (!sorted.empty())
+    {
+      std::nth_element(sorted.begin(), sorted.begin() + at99, sorted.end());
+    }
+    std::printf("pose %s rms_radius %.4g stretch_99 %.4g\n", argv[1], RmsRadiusInEdges(b.X, b.Cells),
+      sorted.empty() ? 1.0 : sorted[at99]);
     for (const std::string& method : methods)
     {
       MorphOptions options;
@@ -135,6 +174,8 @@ int main(int argc, char* argv[])
           {
             std::printf(" odd_ratio %.4g even_ratio %.4g", m.OddRatio, m.EvenRatio);
           }
+          std::printf(" moved_point %d stretch %.4g", m.MovedPoint,
+            m.MovedPoint >= 0 ? pointStretch[m.MovedPoint] : 1.0);
           std::printf("\n");
           std::fflush(stdout);
         }

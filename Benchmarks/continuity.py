@@ -22,7 +22,8 @@ METHODS = [("Refined", "Refined (default)"), ("RefinedPlain", "Refined, its iter
            ("LeastSquares", "ShapeSpace, the paper's tree"),
            ("LeastSquaresStableTree", "ShapeSpace, the stable tree"), ("Linear", "Linear")]
 FIELDS = ["mesh", "method", "k", "ratio", "max_point_change", "worst_seed", "rms_length", "noisy",
-          "pose_growth", "output_growth", "odd_ratio", "even_ratio", "rms_radius"]
+          "pose_growth", "output_growth", "odd_ratio", "even_ratio", "rms_radius", "moved_point", "stretch",
+          "stretch_99"]
 # Targets: the default and DeformationGradient at every k; the stable tree at the smallest.
 BOUND = 0.8
 MOVE_BOUND = 0.2
@@ -36,11 +37,12 @@ def measure(build, out_csv, pairs, run):
         for mesh, source, target in pairs:
             out = run([os.path.join(build, "bin", "MeasureContinuity"), mesh, source, target] +
                       [m for m, _ in METHODS], stdout=subprocess.PIPE, text=True).stdout
-            accuracy, radius = {}, ""
+            accuracy, radius, stretch_99 = {}, "", ""
             for line in out.splitlines():
                 p = line.split()
                 if p and p[0] == "pose":
-                    radius = p[3]
+                    pose = dict(zip(p[2::2], p[3::2]))
+                    radius, stretch_99 = pose["rms_radius"], pose["stretch_99"]
                 if p and p[0] == "accuracy":
                     accuracy[p[2]] = p[4]
                 if p and p[0] in ("continuity", "source_continuity"):
@@ -49,7 +51,8 @@ def measure(build, out_csv, pairs, run):
                     w.writerow(dict(zip(FIELDS, [
                         p[1], p[2], p[3], v["ratio"], v["max_point_change"], v["worst_seed"], accuracy.get(p[2], ""),
                         "target" if target else "source", v.get("pose_growth", ""), v.get("output_growth", ""),
-                        v.get("odd_ratio", ""), v.get("even_ratio", ""), radius if target else ""])))
+                        v.get("odd_ratio", ""), v.get("even_ratio", ""), radius if target else "",
+                        v["moved_point"], v["stretch"], stretch_99])))
             f.flush()
 
 
@@ -101,6 +104,33 @@ def split_table(rows):
     return lines
 
 
+def where_moved(rows, k, methods):
+    """The lines that say, at noise k, where each pair's largest move under
+    `methods` lies: the point, and the largest factor by which an edge at it
+    changes length between the poses against the pair's 99th percentile
+    (rows measured before these columns have none)."""
+    found = [r for r in rows if r["k"] == k and r["method"] in methods and r.get("stretch")]
+    if not found:
+        return []
+    labels = dict(METHODS)
+    lines = ["", "Where the largest move lies at k = %g: the point, and the largest factor by which an edge at it" % k,
+             "changes length from the source to the target, against the pair's 99th percentile of that factor:", "",
+             "| mesh | method | largest move | point | its edges' factor | pair's 99th percentile |",
+             "|---|---|---|---|---|---|"]
+    far = []
+    for r in found:
+        stretch, usual = float(r["stretch"]), float(r["stretch_99"])
+        lines.append("| %s | %s | %.3g | %s | %.3g | %.3g |" % (r["mesh"], labels.get(r["method"], r["method"]),
+                                                               r["max_point_change"], r["moved_point"], stretch, usual))
+        if r["max_point_change"] > 0.5:
+            far.append(stretch > usual)
+    if far:
+        lines += ["", "Of the largest moves over half an edge length, %d of %d lie at points with an edge whose length" % (
+                      sum(far), len(far)),
+                  "changes by more than the pair's 99th percentile: where the poses are far from isometric."]
+    return lines
+
+
 def source_table(rows):
     """The lines of the table for noise on the source (no targets)."""
     meshes = list(dict.fromkeys(r["mesh"] for r in rows))
@@ -114,7 +144,7 @@ def source_table(rows):
             cells = measure_cells(at, mesh, method, ks)
             if any(c != "-" for c in cells):
                 lines.append("| %s | %s | %s |" % (mesh, label, " | ".join(cells)))
-    return lines
+    return lines + where_moved(rows, 0.01, ("Refined", "DeformationGradient"))
 
 
 def section(all_rows):

@@ -20,6 +20,7 @@ struct ContinuityMeasure
   double Ratio = 0.0;          // RMS output change / RMS noise, the worst seed's
   double MaxPointChange = 0.0; // the largest move of one point over the seeds, in mean edge lengths
   int WorstSeed = 0;           // the seed of the worst ratio
+  int MovedPoint = -1;         // the point of the largest move
   /// Mean over the seeds of the growth of the total edge length, of the
   /// noisy pose over the pose and of the output over the clean output:
   /// noise lengthens nearly every edge (by about 2 sigma^2 / length), and a

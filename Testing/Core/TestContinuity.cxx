@@ -176,6 +176,18 @@ int main()
         std::isinf(failed.EvenRatio) && std::isinf(failed.OutputLengthGrowth),
       "a morph failing under noise: ratio, largest move, odd and even parts and growth infinite");
   }
+  // The largest move is reported where it is: a morph that passes the
+  // noise on, a hundred times over at one point.
+  {
+    const int amplified = 7;
+    const auto amplifies = [&](const Points& target) {
+      Points x = target;
+      x.col(amplified) += 100.0 * (target.col(amplified) - strip.Target.col(amplified));
+      return x;
+    };
+    const ContinuityMeasure one = MeasureContinuityOf(amplifies, strip.Target, strip.Cells, 1e-3, 3);
+    test::Check(one.MovedPoint == amplified, "the largest move is reported at the point that made it");
+  }
 
   // 2. The sliver (quality 0.01), under noise of 0.01 edge lengths: its own
   // rotation moves the classical frame by 1.3 times the noise; pooled, the
