@@ -129,14 +129,8 @@ int main(int argc, char* argv[])
         pointStretch[v] = std::max(pointStretch[v], stretch[e]);
       }
     }
-    std::vector<double> sorted = stretch;
-    const size_t at99 = sorted.empty() ? 0 : std::min(sorted.size() - 1, sorted.size() * 99 / 100);
-    if (!sorted.empty())
-    {
-      std::nth_element(sorted.begin(), sorted.begin() + at99, sorted.end());
-    }
     std::printf("pose %s rms_radius %.4g stretch_99 %.4g\n", argv[1], RmsRadiusInEdges(b.X, b.Cells),
-      sorted.empty() ? 1.0 : sorted[at99]);
+      stretch.empty() ? 1.0 : Percentile99(stretch));
     for (const std::string& method : methods)
     {
       MorphOptions options;

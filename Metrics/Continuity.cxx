@@ -110,12 +110,15 @@ ContinuityMeasure MeasureContinuityOf(const std::function<Points(const Points& p
       measure.Ratio = ratio;
       measure.WorstSeed = seed;
     }
-    Eigen::Index moved = 0;
-    const double largest = change.cols() > 0 ? change.colwise().norm().maxCoeff(&moved) / edge : 0.0;
-    if (change.cols() > 0 && (largest > measure.MaxPointChange || measure.MovedPoint < 0))
+    if (change.cols() > 0)
     {
-      measure.MaxPointChange = largest;
-      measure.MovedPoint = static_cast<int>(moved);
+      Eigen::Index moved = 0;
+      const double largest = change.colwise().norm().maxCoeff(&moved) / edge;
+      if (largest > measure.MaxPointChange || measure.MovedPoint < 0)
+      {
+        measure.MaxPointChange = largest;
+        measure.MovedPoint = static_cast<int>(moved);
+      }
     }
     measure.PoseLengthGrowth += growth(totalLength(pose + noise), poseLength) / seeds;
     measure.OutputLengthGrowth += growth(totalLength(noisy), cleanLength) / seeds;

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace imorph
 {
@@ -46,6 +47,13 @@ double RelativeMaxDistance(const Points& x, const Points& reference)
   return diag > 0.0 ? d / diag : d;
 }
 
+double Percentile99(std::vector<double> values)
+{
+  const auto at = values.begin() + static_cast<std::ptrdiff_t>(values.size() * 99 / 100);
+  std::nth_element(values.begin(), at, values.end());
+  return *at;
+}
+
 FrameMetrics MeasureFrame(
   const MeshTopology& topo, const Points& x0, const Points& x1, const Points& x, double t)
 {
@@ -68,9 +76,7 @@ FrameMetrics MeasureFrame(
   }
   if (!relative.empty())
   {
-    const auto at = relative.begin() + static_cast<std::ptrdiff_t>(relative.size() * 99 / 100);
-    std::nth_element(relative.begin(), at, relative.end());
-    fm.P99RelativeLengthError = *at;
+    fm.P99RelativeLengthError = Percentile99(std::move(relative));
   }
 
   const Points n0 = TriangleNormals(topo, x0);

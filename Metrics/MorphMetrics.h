@@ -8,6 +8,8 @@
 
 #include "ShapeSpaceEncoding.h"
 
+#include <vector>
+
 namespace imorph
 {
 struct FrameMetrics
@@ -21,6 +23,10 @@ struct FrameMetrics
   double VolumeDrift = 0.0;            ///< |V - Vbar| / |Vbar|
   double Progress = 0.0;               ///< d0 / (d0 + d1)
 };
+
+/// The 99th percentile of `values` (the value of rank floor(0.99 n) from the
+/// smallest); `values` must not be empty.
+double Percentile99(std::vector<double> values);
 
 /// Metrics of one frame x at parameter t of the morph between x0 and the aligned x1.
 FrameMetrics MeasureFrame(
