@@ -13,11 +13,13 @@
 // from isometric there: the largest factor by which an edge at that point
 // changes length from the source to the target (moved_point <p> stretch <f>).
 // Every line then gives the mean growth of the total edge length, the noisy
-// pose's and the output's (pose_growth <g> output_growth <h>); at k = 0.05
-// with the noise on the target, the largest, the change is also split into
-// its parts odd and even in the noise (odd_ratio <o> even_ratio <v>;
-// ContinuitySplit). First, the target's RMS distance from its centroid in
-// mean edge lengths, which a uniform growth moves its points by, and the
+// pose's and the output's (pose_growth <g> output_growth <h>); at k = 0.01
+// and 0.05 with the noise on the target the change is also split into its
+// parts odd and even in the noise (odd_ratio <o> even_ratio <v>;
+// ContinuitySplit): the even part, second order, grows in proportion to k
+// where the first-order part does not, and the two k tell them apart.
+// First, the target's RMS distance from its centroid in mean edge lengths,
+// which a uniform growth moves its points by, and the
 // 99th percentile over the edges of the factor by which each changes length:
 //   pose <mesh> rms_radius <R> stretch_99 <q>
 //
@@ -150,15 +152,15 @@ int main(int argc, char* argv[])
       {
         const char* Label;
         decltype(&MeasureContinuity) Measure;
-        bool SplitLargest; // the change at the largest k split in its odd and even parts
+        bool Split; // the change at k = 0.01 and 0.05 split in its odd and even parts
       };
       const Noisy noisy[] = { { "continuity", &MeasureContinuity, true },
         { "source_continuity", &MeasureSourceContinuity, false } };
-      for (const auto& [label, measure, splitLargest] : noisy)
+      for (const auto& [label, measure, splitChange] : noisy)
       {
         for (double k : { 0.001, 0.01, 0.05 })
         {
-          const bool split = splitLargest && k == 0.05;
+          const bool split = splitChange && k >= 0.01;
           const ContinuityMeasure m =
             measure(a.X, b.X, a.Cells, options, k, 5, 0.5, split ? ContinuitySplit::Antithetic : ContinuitySplit::None);
           std::printf("%s %s %s %g ratio %.4g max_point_change %.4g worst_seed %d pose_growth %.4g output_growth %.4g",

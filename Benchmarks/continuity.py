@@ -71,11 +71,15 @@ def measure_cells(at, mesh, method, ks):
 
 def split_table(rows):
     """The lines of the table of the change at the largest k split into its
-    parts odd and even in the noise, where the rows have them."""
+    parts odd and even in the noise, where the rows have them, with the even
+    part at the next smaller split k beside it."""
     split = [r for r in rows if r.get("odd_ratio") and r.get("rms_radius")]
     if not split:
         return []
-    lines = ["", "At k = %g the morph is also run with the opposite noise: the part of the change odd in the noise," % split[0]["k"],
+    largest = max(r["k"] for r in split)
+    smaller = sorted({r["k"] for r in split if r["k"] < largest})
+    below = {(r["mesh"], r["method"]): r for r in split if smaller and r["k"] == smaller[-1]}
+    lines = ["", "At k = %g the morph is also run with the opposite noise: the part of the change odd in the noise," % largest,
              "(change(n) - change(-n)) / 2, is first order in it, and a jump shows there; the even part,",
              "(change(n) + change(-n)) / 2, is second order: the response to what the noise does on average.",
              "Noise lengthens nearly every edge (by about 2 sigma^2 / its length): the noisy target's total edge",
@@ -84,15 +88,33 @@ def split_table(rows):
              "growth, moves the points by G R / 4 (R: the target's RMS distance from its centroid in mean edge",
              "lengths), which over the noise's RMS is the estimate G R / (4 sqrt(3) k) of the even part: high where",
              "the odd part exceeds 0.5 and so carries more of the growth, or where the growth is not uniform.",
-             "Worst seed of 1 to 5 for each part; growths the mean over the seeds.", "",
-             "| mesh | method | ratio | odd part | even part | growth: output / target's | estimate of the even part |",
-             "|---|---|---|---|---|---|---|"]
+             "Worst seed of 1 to 5 for each part; growths the mean over the seeds."]
+    if below:
+        lines += ["Since G grows as k squared, this estimate, and a second-order part, grows in proportion to k:",
+                  "the even part measured at k = %g too is beside it, and the last column is the even part's" % smaller[-1],
+                  "growth from that k to %g divided by k's (1 for a purely second-order part, 1 / %g for one of" % (
+                      largest, largest / smaller[-1]),
+                  "first order)."]
+    lines += ["",
+              "| mesh | method | ratio | odd part | even part | growth: output / target's | estimate of the even part |" +
+              (" even part at k = %g | its growth over k's |" % smaller[-1] if below else ""),
+              "|---|---|---|---|---|---|---|" + ("---|---|" if below else "")]
     for r in split:
+        if r["k"] != largest:
+            continue
         label = dict(METHODS).get(r["method"], r["method"])
         g, h, radius = float(r["pose_growth"]), float(r["output_growth"]), float(r["rms_radius"])
-        lines.append("| %s | %s | %.3g | %.3g | %.3g | %.3g / %.3g | %.3g |" % (
+        line = "| %s | %s | %.3g | %.3g | %.3g | %.3g / %.3g | %.3g |" % (
             r["mesh"], label, r["ratio"], float(r["odd_ratio"]), float(r["even_ratio"]), h, g,
-            g * radius / (4 * 3 ** 0.5 * r["k"])))
+            g * radius / (4 * 3 ** 0.5 * r["k"]))
+        if below:
+            b = below.get((r["mesh"], r["method"]))
+            if b and float(b["even_ratio"]) > 0:
+                line += " %.3g | %.3g |" % (float(b["even_ratio"]),
+                                            float(r["even_ratio"]) / float(b["even_ratio"]) / (largest / b["k"]))
+            else:
+                line += " - | - |"
+        lines.append(line)
     lines += ["", "The refined rows grow by about half the target's growth, as the interpolated lengths do;",
               "DeformationGradient by about a third, the linear blend by a little more than a quarter. Where a",
               "ratio of the default or DeformationGradient exceeds 0.8 with an odd part near the linear blend's",
