@@ -9,6 +9,8 @@ vtk_module_autoinit(TARGETS MorphBenchmark MODULES VTK::IOPLY)
 # scaling rounds), its report written from its own CSVs: the benchmark cannot
 # silently break.
 if (BUILD_TESTING)
+  # Every test here gets an MPI session base of its own (CMake/IsometricMorphTesting.cmake).
+  isometricmorph_isolate_mpi_sessions_at_end()
   isometricmorph_add_checked_test(NAME Benchmark.Quick
     EXPECT "benchmark: 16 results parsed, 2 scaling rounds, 60 continuity rows, 2 cost rounds, 12 acceleration rows, 35 coarse-start rows"
     COMMAND "${SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/benchmark.py" --quick

@@ -53,3 +53,35 @@ function(isometricmorph_add_skipped_test name reason)
   add_test(NAME "${name}" COMMAND "${CMAKE_COMMAND}" -E echo "skipped: ${reason}")
   set_tests_properties("${name}" PROPERTIES SKIP_REGULAR_EXPRESSION "skipped: ")
 endfunction()
+
+# Open MPI 4.1 (Debian 12's) keeps one session directory per host and user
+# in the temporary directory, made by the first MPI process to start and
+# removed by the last to end, and a process that starts while another ends
+# can fail in MPI_Init ("A call to mkdir was unable to create the desired
+# directory ... File exists", open-mpi/ompi#8510). pvpython and pvbatch
+# initialise MPI even when serial, so two tests run side by side (ctest -j)
+# can collide: a fresh Debian 12 saw it. Every test of the calling
+# directory gets a session base of its own, short (Open MPI puts sockets
+# there) and outside the build tree, whose path may be long.
+function(isometricmorph_isolate_mpi_sessions)
+  get_property(tests DIRECTORY PROPERTY TESTS)
+  string(MD5 build "${CMAKE_BINARY_DIR}")
+  string(SUBSTRING "${build}" 0 8 build)
+  set(temporary "$ENV{TMPDIR}")
+  if (NOT temporary)
+    set(temporary "/tmp")
+  endif ()
+  foreach (test IN LISTS tests)
+    set_property(TEST "${test}" APPEND PROPERTY ENVIRONMENT
+      "OMPI_MCA_orte_tmpdir_base=${temporary}/isometricmorph-${build}/${test}")
+  endforeach ()
+endfunction()
+
+# At the top of each directory that adds tests: the isolation above runs at
+# the directory's end, however it ends (a return() for a missing tool too).
+# CMake before 3.19 cannot defer a call, and its tests share the session.
+macro(isometricmorph_isolate_mpi_sessions_at_end)
+  if (CMAKE_VERSION VERSION_GREATER_EQUAL 3.19)
+    cmake_language(DEFER CALL isometricmorph_isolate_mpi_sessions)
+  endif ()
+endmacro()

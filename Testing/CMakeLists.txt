@@ -1,3 +1,7 @@
+# Every test of this directory gets an MPI session base of its own
+# (CMake/IsometricMorphTesting.cmake).
+isometricmorph_isolate_mpi_sessions_at_end()
+
 set(ISOMETRICMORPH_DATA_DIR "${PROJECT_SOURCE_DIR}/Data")
 
 # Core tests: plain C++, no VTK, no display.
@@ -41,6 +45,11 @@ isometricmorph_add_checked_test(NAME Filter.SettingsAgree EXPECT "settings: [0-9
     "IsometricMorph=${PROJECT_SOURCE_DIR}/Filters/vtkIsometricMorph.h,${PROJECT_SOURCE_DIR}/Filters/vtkIsometricMorph.cxx,${PROJECT_SOURCE_DIR}/Filters/MorphSettings.h"
     "IsometricTemporalInterpolator=${PROJECT_SOURCE_DIR}/Filters/vtkIsometricTemporalInterpolator.h,${PROJECT_SOURCE_DIR}/Filters/vtkIsometricTemporalInterpolator.cxx,${PROJECT_SOURCE_DIR}/Filters/MorphSettings.h"
     "BVHReader=${PROJECT_SOURCE_DIR}/Filters/vtkBVHReader.h,${PROJECT_SOURCE_DIR}/Filters/vtkBVHReader.cxx")
+
+# Tests side by side never share an MPI session (IsometricMorphTesting.cmake).
+isometricmorph_add_checked_test(NAME MPI.SessionsApart EXPECT "mpi sessions: [0-9]+ tests, 0 problems"
+  COMMAND "${SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/Layers/check_mpi_sessions.py"
+    "${CMAKE_CTEST_COMMAND}" "${PROJECT_BINARY_DIR}")
 
 add_subdirectory(Cxx)
 add_subdirectory(Python)

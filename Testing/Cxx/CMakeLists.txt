@@ -1,4 +1,7 @@
 # VTK-level tests of vtkIsometricMorph (no rendering).
+# Every test of this directory gets an MPI session base of its own
+# (CMake/IsometricMorphTesting.cmake).
+isometricmorph_isolate_mpi_sessions_at_end()
 set(vtk_tests
   TestHardCases
   TestMorphBadInput

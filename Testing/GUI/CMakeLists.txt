@@ -1,6 +1,9 @@
 # The real ParaView GUI under Xvfb: the XML event script is played by
 # ParaView's test utility (Qt testing), which compares the render view with
 # the baseline at the end.
+# Every test of this directory gets an MPI session base of its own
+# (CMake/IsometricMorphTesting.cmake).
+isometricmorph_isolate_mpi_sessions_at_end()
 if (NOT TARGET ParaView::paraview)
   foreach (test IN ITEMS GUI.TestGUIMorph GUI.mismatch-is-caught GUI.TestGUISequence GUI.sequence-mismatch-is-caught
     GUI.TestGUIMocap GUI.mocap-mismatch-is-caught)

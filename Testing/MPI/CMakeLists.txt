@@ -1,5 +1,8 @@
 # The filters under MPI (pvbatch on 2 and 3 ranks), each run compared with
 # the serial output the same tests save first.
+# Every test of this directory gets an MPI session base of its own
+# (CMake/IsometricMorphTesting.cmake).
+isometricmorph_isolate_mpi_sessions_at_end()
 set(mpi_tests MPI.SerialReference MPI.EmptyPieces2 MPI.EmptyPieces3 MPI.SplitPoses
   MPI.FramesInParallel2 MPI.FramesInParallel3 MPI.FramesInParallelMatch2 MPI.FramesInParallelMatch3
   MPI.RedistributedReference MPI.Redistributed2 MPI.Redistributed3)

@@ -1,6 +1,9 @@
 # The Debian package: cpack makes it from this build, and its file list and
 # dependencies are what users install (Testing/Package/CheckDebianPackage.py).
 # It packs what the build installs, so it runs after the build is complete.
+# Every test of this directory gets an MPI session base of its own
+# (CMake/IsometricMorphTesting.cmake).
+isometricmorph_isolate_mpi_sessions_at_end()
 find_program(DPKG_DEB_EXECUTABLE dpkg-deb)
 find_program(DPKG_SHLIBDEPS_EXECUTABLE dpkg-shlibdeps)
 find_program(FILE_EXECUTABLE file)

@@ -1,4 +1,7 @@
 # pvpython tests of the plugin, where this ParaView has pvpython.
+# Every test of this directory gets an MPI session base of its own
+# (CMake/IsometricMorphTesting.cmake).
+isometricmorph_isolate_mpi_sessions_at_end()
 set(python_tests Python.TestPluginTime Python.TestPluginImage Python.mismatch-is-caught Python.TestTemporalSeries
   Python.TestPythonWrapping
   Python.TestBVHResample Demo.demo_mocap

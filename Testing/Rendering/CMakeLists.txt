@@ -1,5 +1,8 @@
 # Regression images: each scene rendered with a fixed camera and compared
 # with its baseline in Testing/Baselines. Run under xvfb-run (Mesa llvmpipe).
+# Every test of this directory gets an MPI session base of its own
+# (CMake/IsometricMorphTesting.cmake).
+isometricmorph_isolate_mpi_sessions_at_end()
 set(ISOMETRICMORPH_BASELINE_DIR "${PROJECT_SOURCE_DIR}/Testing/Baselines")
 set(image_output_dir "${PROJECT_BINARY_DIR}/Testing/Temporary")
 
