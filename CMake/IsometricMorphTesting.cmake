@@ -60,9 +60,10 @@ endfunction()
 # can fail in MPI_Init ("A call to mkdir was unable to create the desired
 # directory ... File exists", open-mpi/ompi#8510). pvpython and pvbatch
 # initialise MPI even when serial, so two tests run side by side (ctest -j)
-# can collide: a fresh Debian 12 saw it. Every test of the calling
-# directory gets a session base of its own, short (Open MPI puts sockets
-# there) and outside the build tree, whose path may be long.
+# can collide, most often on a fresh machine, whose session directory comes
+# and goes with every test. Every test of the calling directory gets a
+# session base of its own, short (Open MPI puts sockets there) and outside
+# the build tree, whose path may be long.
 function(isometricmorph_isolate_mpi_sessions)
   get_property(tests DIRECTORY PROPERTY TESTS)
   string(MD5 build "${CMAKE_BINARY_DIR}")
